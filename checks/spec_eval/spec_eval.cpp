@@ -1,0 +1,2 @@
+// placeholder, replaced by the spec evaluator
+#include "f15/spec_eval/spec_eval.hpp"

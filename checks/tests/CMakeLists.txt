@@ -1,0 +1,29 @@
+include(Catch)
+find_package(Catch2 2.13 REQUIRED)
+
+# Catch2's main, compiled once for every test binary.
+add_library(f15_catch_main OBJECT catch_main.cpp)
+target_link_libraries(f15_catch_main PUBLIC Catch2::Catch2)
+
+# f15_add_checks(NAME LABEL sources...): one binary, each TEST_CASE a CTest test with LABEL.
+function(f15_add_checks name label)
+  add_executable(${name} ${ARGN} $<TARGET_OBJECTS:f15_catch_main>)
+  target_link_libraries(${name} PRIVATE Catch2::Catch2 ${F15_CHECK_LIBS})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  catch_discover_tests(${name} PROPERTIES LABELS ${label})
+endfunction()
+
+set(F15_CHECK_LIBS f15_model f15_reference f15_spec_eval)
+f15_add_checks(f15_crosscheck_tests crosscheck
+  crosscheck_families.cpp
+  crosscheck_rhs.cpp
+  crosscheck_jacobian.cpp
+  crosscheck_physics.cpp
+  crosscheck_spec_values.cpp
+  crosscheck_generated.cpp)
+target_compile_definitions(f15_crosscheck_tests PRIVATE F15_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# The command-line tool's public input and output formats.
+f15_add_checks(f15_cli_tests cli cli_eval.cpp)
+target_compile_definitions(f15_cli_tests PRIVATE F15CHECK_EXE="$<TARGET_FILE:f15check>")
+add_dependencies(f15_cli_tests f15check)

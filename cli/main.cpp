@@ -1,0 +1,25 @@
+// f15check: the suite's one command-line tool. Subcommands are added here as the suite grows.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+    CLI::App app{"f15check: model verification and regression suite for McDonnell's (1990) F-15B "
+                 "high-angle-of-attack model"};
+    app.require_subcommand(1);
+
+    auto* eval = app.add_subcommand(
+        "eval", "Evaluate F(U, PAR), the coefficients and (fast form) the Jacobian for states read as "
+                "JSON from stdin; print JSON to stdout");
+    eval->footer(f15::cli::eval_help_footer());
+
+    CLI11_PARSE(app, argc, argv);
+    try {
+        if (app.got_subcommand(eval)) return f15::cli::run_eval(std::cin, std::cout, std::cerr);
+    } catch (const std::exception& e) {
+        std::cerr << "f15check: " << e.what() << "\n";
+        return 2;
+    }
+    return 0;
+}

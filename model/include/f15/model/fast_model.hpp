@@ -1,0 +1,33 @@
+#pragma once
+// The fast form of the model: double precision, Horner evaluation, the same piece selection as
+// the reference, and the exact Jacobian of F with respect to the 8 states and the 8 parameters.
+#include "f15/model/types.hpp"
+#include "f15/model/variant.hpp"
+
+namespace f15::model {
+
+struct Jacobians {
+    StateJacobian states;  // dF/dU
+    ParamJacobian params;  // dF/dPAR
+};
+
+class FastModel {
+public:
+    explicit FastModel(ModelVariant variant = ModelVariant{});
+
+    const ModelVariant& variant() const { return variant_; }
+
+    // F(U, PAR) in the listing's units. Inputs are not validated here (see domain.hpp): the
+    // analysis calls this in its inner loops on states it has already checked.
+    StateVector rhs(const StateVector& u, const ParamVector& p, Coefficients* coefficients = nullptr) const;
+
+    // F and its exact Jacobians in one pass (forward mode over the assembly, analytic partials of
+    // every coefficient family).
+    StateVector rhs_and_jacobians(const StateVector& u, const ParamVector& p, Jacobians& jac,
+                                  Coefficients* coefficients = nullptr) const;
+
+private:
+    ModelVariant variant_;
+};
+
+}  // namespace f15::model

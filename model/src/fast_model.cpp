@@ -1,0 +1,292 @@
+// The fast form. One templated assembly serves both entry points: with T = double it is the plain
+// right-hand side; with T = Dual it carries the 16-input gradient (the families' own partials are
+// folded in by `family`, so no dual ever runs through a polynomial).
+#include "f15/model/fast_model.hpp"
+
+#include <array>
+#include <cmath>
+#include <type_traits>
+
+#include "dual.hpp"
+#include "generated_families.hpp"
+
+namespace f15::model {
+namespace {
+
+using detail::Dual;
+using detail::value;
+namespace gen = generated;
+
+// Constants as printed (spec sections 3, 4, 7); DEGRAD is the listing's, not 180/pi.
+constexpr double DEGRAD = 57.29577951;
+constexpr double G = 32.1740;
+constexpr double BWING = 42.8, CWING = 15.94, SREF = 608.0, RHO = 0.0012673;
+constexpr double K1 = 3.350088890e-04, K5 = -3.924646781e-02, K7 = -5.349596105e-03;
+constexpr double K8 = 3.685650971e-05, K9 = 0.9689713119, K10 = -6.001680471e-03;
+constexpr double K12 = 0.79747314581, K13 = -9.615755341e-03, K14 = 6.472745847e-04;
+constexpr double K15 = -0.754990553922, K16 = K13, K17 = 8.822851558e-05;
+constexpr double DTFLX5 = 0.975, DRFLX5 = 0.89, DTFLX1 = 0.975, DRFLX1 = 0.85;
+constexpr double DTFLX3 = 0.975, DRFLX3 = 0.89, EPA43 = 1.0, DCNB = -2.5e-4;
+constexpr double CL_DIVISOR = 57.29578;
+constexpr double ENGINE_Y_FT = 25.5 / 12.0, ENGINE_Z_FT = 0.25 / 12.0, NOZZLE_X_FT = 20.219;
+
+// Evaluate a generated family at double or dual arguments.
+template <auto Fv, auto Fd, class... A>
+auto family(const double* c, const A&... a) {
+    if constexpr ((std::is_same_v<A, double> && ...)) {
+        return Fv(c, a...);
+    } else {
+        double d[sizeof...(A)];
+        Dual out(Fd(c, value(a)..., d));
+        int i = 0;
+        ((out.g += d[i++] * a.g), ...);
+        return out;
+    }
+}
+
+// A function of one argument known by value and derivative, lifted onto T.
+template <class T>
+T lift(double v, double dv, const T& a) {
+    if constexpr (std::is_same_v<T, double>) {
+        (void)dv;
+        (void)a;
+        return v;
+    } else {
+        return Dual(v, dv * a.g);
+    }
+}
+
+// CMMQ_NEW (alpha in deg) and its derivative: F1, F2, F3 blended by cubic ramps (spec section 7).
+void cmmq_new(double A, double& v, double& dv) {
+    static constexpr double f1[] = {-4.33509, -0.141624, 0.0946448, -0.00798481, -0.00168344, 0.000260037,
+                                    6.64054e-6, -2.20055e-6, -2.74413e-8, 7.14476e-9, 2.07046e-10};
+    static constexpr double f2[] = {-302.567, 106.288, -14.7034, 1.02524, -0.0393491, 0.00084082, -9.365e-6, 4.2355e-8};
+    static constexpr double f3[] = {1724.99, -158.944, 5.59729, -0.0949624, 0.000779066, -2.47982e-6};
+    auto horner = [A](const double* c, int n, double& p, double& dp) {
+        p = c[n - 1];
+        dp = 0.0;
+        for (int k = n - 2; k >= 0; --k) {
+            dp = dp * A + p;
+            p = p * A + c[k];
+        }
+    };
+    // Ramp 1 - a*(A-a0)^2 + b*(A-a0)^3 and its slope.
+    auto ramp = [A](double a0, double a, double b, double& r, double& dr) {
+        const double t = A - a0;
+        r = 1.0 - a * t * t + b * t * t * t;
+        dr = -2.0 * a * t + 3.0 * b * t * t;
+    };
+    double F1, dF1, F2, dF2, F3, dF3, R, dR;
+    if (A < 10.0) {
+        horner(f1, 11, v, dv);
+    } else if (A < 12.0) {
+        horner(f1, 11, F1, dF1);
+        horner(f2, 8, F2, dF2);
+        ramp(10.0, 0.75, 0.25, R, dR);  // R1; R2 = 1 - R1
+        v = F1 * R + F2 * (1.0 - R);
+        dv = dF1 * R + dF2 * (1.0 - R) + (F1 - F2) * dR;
+    } else if (A < 40.0) {
+        horner(f2, 8, v, dv);
+    } else if (A < 45.0) {
+        horner(f2, 8, F2, dF2);
+        horner(f3, 6, F3, dF3);
+        ramp(40.0, 7.5 / 62.5, 1.0 / 62.5, R, dR);  // R3; R4 = 1 - R3
+        v = F2 * R + F3 * (1.0 - R);
+        dv = dF2 * R + dF3 * (1.0 - R) + (F2 - F3) * dR;
+    } else {
+        horner(f3, 6, v, dv);
+    }
+}
+
+// The compact-support shape S(v; v1, v2, vs).
+template <class T>
+T bump_shape(const T& v, double v1, double v2, double vs) {
+    const T x = (2.0 * v - (v1 + v2)) / (v2 - v1);
+    const double z = (2.0 * vs - (v1 + v2)) / (v2 - v1);
+    const T x2m1 = x * x - 1.0;
+    return (5.0 * z * z - 4.0 * z * x - 1.0) * (x2m1 * x2m1) / ((z * z - 1.0) * (z * z - 1.0) * (z * z - 1.0));
+}
+
+template <class T>
+T bump(const BumpParams& b, const T& RAL, const T& RBETA) {
+    if (value(RAL) < b.guard_alpha_min) return T(0.0);
+    if (value(RBETA) < b.guard_beta_min || value(RBETA) > b.guard_beta_max) return T(0.0);
+    return b.amplitude * bump_shape(RAL, b.alpha_start, b.alpha_end, b.alpha_peak) *
+           bump_shape(RBETA, b.beta_start, b.beta_end, b.beta_peak);
+}
+
+// The CFX blend over 20-30 deg: CFX1*F1 + CFX2*F2 with F1 + F2 = 1 (spec section 7).
+template <class T>
+T cfx_blend(const T& RAL, const T& CFX1v, const T& CFX2v) {
+    static const double A1 = 20.0 / DEGRAD, A2 = 30.0 / DEGRAD;
+    static const double BA = 2.0 / (-A1 * A1 * A1 + 3.0 * A1 * A2 * (A1 - A2) + A2 * A2 * A2);
+    static const double BB = -3.0 * BA * (A1 + A2) / 2.0, BC = 3.0 * BA * A1 * A2;
+    static const double BD = BA * A2 * A2 * (A2 - 3.0 * A1) / 2.0;
+    const double r = value(RAL);
+    if (r < A1) return CFX1v;
+    if (r > A2) return CFX2v;
+    // F2(RAL) = 1 - F1(RAL) exactly in the spec's algebra; computed from F1 so F1 + F2 = 1 holds.
+    const double F1 = ((BA * r + BB) * r + BC) * r + BD;
+    const double dF1 = (3.0 * BA * r + 2.0 * BB) * r + BC;
+    const T w = lift(F1, dF1, RAL);
+    return CFX1v * w + CFX2v * (1.0 - w);
+}
+
+template <class T>
+struct Totals {
+    T CX, CY, CZ, CLM, CMM, CNM;
+};
+
+// COEFF: aerodynamic plus thrust coefficients (spec sections 8-10).
+template <class T>
+Totals<T> coeff(const ModelVariant& var, const std::array<T, 8>& U, const std::array<T, 8>& PAR) {
+    using std::abs, detail::abs, std::sin, detail::sin, std::cos, detail::cos;
+    const double* c = var.slots.data();
+    const T RAL = U[0] / DEGRAD;
+    const T& BETA = U[1];
+    const T RBETA = BETA / DEGRAD;
+    const T RABET = abs(BETA) / DEGRAD;
+    const T VTRFPS = U[7] * 1000.0;
+    const T half_over_v = 0.5 / VTRFPS;
+    const T PB = U[2] * (BWING * half_over_v);
+    const T QB = U[3] * (CWING * half_over_v);
+    const T RB = U[4] * (BWING * half_over_v);
+
+    const T DELESR = PAR[0] / DEGRAD;
+    const T& DRUDD = PAR[1];
+    const T& DDA = PAR[2];
+    const T RARUD = abs(DRUDD) / DEGRAD;
+    const T DAILA = abs(DDA);
+    const T DELEDD = 0.30 * DDA;
+
+    const T CFZ = family<gen::CFZ1, gen::CFZ1_d>(c, RAL, DELESR);
+    const T CL = CFZ / CL_DIVISOR;
+    const T CFX = cfx_blend(RAL, family<gen::CFX1, gen::CFX1_d>(c, CL), family<gen::CFX2, gen::CFX2_d>(c, RAL, DELESR));
+
+    const T CFY = family<gen::CFY1, gen::CFY1_d>(c, RAL, RABET, DELESR) * family<gen::EPA02L, gen::EPA02L_d>(c, BETA) +
+                  family<gen::CYDAD, gen::CYDAD_d>(c, RAL) * DDA +
+                  family<gen::CYDRD, gen::CYDRD_d>(c, RAL, RARUD) * (DRUDD * (DRFLX5 * EPA43)) +
+                  family<gen::CYDTD, gen::CYDTD_d>(c, RAL, DELESR) * (DTFLX5 * DELEDD) +
+                  family<gen::CFYP, gen::CFYP_d>(c, RAL) * PB + family<gen::CFYR, gen::CFYR_d>(c, RAL) * RB +
+                  bump(var.cyrb, RAL, RBETA);
+    const T CML = family<gen::CML1, gen::CML1_d>(c, RAL, RABET) * family<gen::EPA02S, gen::EPA02S_d>(c, BETA) +
+                  family<gen::CLDAD, gen::CLDAD_d>(c, RAL, DELESR) * DDA +
+                  family<gen::CLDRD, gen::CLDRD_d>(c, RAL, RARUD) * (DRUDD * (DRFLX1 * EPA43)) +
+                  family<gen::CLDTD, gen::CLDTD_d>(c, RAL, DELESR) * (DTFLX1 * DELEDD) +
+                  family<gen::CMLP, gen::CMLP_d>(c, RAL) * PB + family<gen::CMLR, gen::CMLR_d>(c, RAL) * RB +
+                  family<gen::DCLB, gen::DCLB_d>(c, RAL) * BETA;
+    T CMMQ;
+    if (var.cmq == PitchDampingFit::mcdonnell_new) {
+        const T A = RAL * DEGRAD;
+        double v, dv;
+        cmmq_new(value(A), v, dv);
+        CMMQ = lift(v, dv, A);
+    } else {
+        CMMQ = family<gen::CMMQ_OLD, gen::CMMQ_OLD_d>(c, RAL);
+    }
+    const T CMM_AERO = family<gen::CMM1, gen::CMM1_d>(c, RAL, DELESR) + CMMQ * QB;
+    const T CMN = family<gen::CMN1, gen::CMN1_d>(c, RAL, RABET, DELESR) * family<gen::EPA02S, gen::EPA02S_d>(c, BETA) +
+                  family<gen::CNDAD, gen::CNDAD_d>(c, RAL, DAILA) * DDA +
+                  family<gen::CNDRD, gen::CNDRD_d>(c, RAL, RBETA, RARUD, DELESR) * (DRUDD * (DRFLX3 * EPA43)) +
+                  family<gen::CNDTD, gen::CNDTD_d>(c, RAL, DELESR) * (DTFLX3 * DELEDD) +
+                  family<gen::CMNP, gen::CMNP_d>(c, RAL) * PB + family<gen::CMNR, gen::CMNR_d>(c, RAL) * RB +
+                  DCNB * BETA + bump(var.cnrb, RAL, RBETA);
+
+    // Thrust. Per engine, or (ICP = 8) total thrust split about the left-minus-right difference.
+    T ENGPA = PAR[3], ENGSA = PAR[4];
+    if (var.thrust == ThrustInput::total_thrust) {
+        const T half_diff = 0.5 * (PAR[3] - PAR[4]);
+        ENGPA = 0.5 * PAR[7] + half_diff;
+        ENGSA = 0.5 * PAR[7] - half_diff;
+    }
+    const T QBARS = (0.5 * RHO * SREF) * (VTRFPS * VTRFPS);
+    const T PTAL = PAR[5] / DEGRAD, YTAL = PAR[6] / DEGRAD;
+    const T CP = cos(PTAL), SP = sin(PTAL), CY_ = cos(YTAL), SY = sin(YTAL);
+    const T inv_q = 1.0 / QBARS;
+    const T ENGP = ENGPA * 1000.0 * inv_q, ENGS = ENGSA * 1000.0 * inv_q;  // thrust / QBARS
+    const T CXENGP = ENGP * CP * CY_, CXENGS = ENGS * CP * CY_;
+    const T CYT = (ENGP + ENGS) * CP * SY;
+    const T CZENGP = ENGP * SP, CZENGS = ENGS * SP;
+    const T CXT = CXENGP + CXENGS;
+    const T CZT = CZENGS + CZENGP;
+    const T CLMT = (CZENGS - CZENGP) * (ENGINE_Y_FT / BWING);
+    const T CMMT = CXT * (ENGINE_Z_FT / CWING) + CZT * (NOZZLE_X_FT / CWING);
+    const T CNMT = (CXENGP - CXENGS) * (ENGINE_Y_FT / BWING) - CYT * (NOZZLE_X_FT / BWING);
+
+    const T SA = sin(RAL), CA = cos(RAL);
+    return {CFZ * SA - CFX * CA + CXT, CFY + CYT, -(CFZ * CA + CFX * SA) + CZT,
+            CML + CLMT, CMM_AERO + CMMT, CMN + CNMT};
+}
+
+// FUNX: the equations of motion (spec section 5).
+template <class T>
+std::array<T, 8> funx(const ModelVariant& var, const std::array<T, 8>& U, const std::array<T, 8>& PAR,
+                      Totals<T>& C) {
+    using std::sin, detail::sin, std::cos, detail::cos;
+    C = coeff(var, U, PAR);
+    const T V = U[7] * 1000.0;
+    const T inv_v = 1.0 / V;
+    const T &P = U[2], &Q = U[3], &R = U[4];
+    const T al = U[0] / DEGRAD, be = U[1] / DEGRAD, th = U[5] / DEGRAD, ph = U[6] / DEGRAD;
+    const T CA = cos(al), SA = sin(al), CB = cos(be), SB = sin(be);
+    const T CTHE = cos(th), STHE = sin(th), CPHI = cos(ph), SPHI = sin(ph);
+    const T V2 = V * V;
+    const T K1V = K1 * V;
+    const T G_V = G * inv_v;
+    const T ax = K1V * C.CX - G_V * STHE;
+    const T ay = K1V * C.CY + G_V * (CTHE * SPHI);
+    const T az = K1V * C.CZ + G_V * (CTHE * CPHI);
+    const T TTHE = STHE / CTHE;
+    std::array<T, 8> F;
+    F[0] = DEGRAD * (Q + (-(ax + R * SB) * SA + (az - P * SB) * CA) / CB);
+    F[1] = DEGRAD * (-(ax * SB + R) * CA + ay * CB - (az * SB - P) * SA);
+    F[2] = -K12 * (Q * R) + K13 * (P * Q) + (K14 * (C.CLM + K7 * C.CNM)) * V2;
+    F[3] = (K8 * C.CMM) * V2 + K9 * (P * R) + K10 * (R * R - P * P);
+    F[4] = K15 * (P * Q) - K16 * (Q * R) + (K17 * (K5 * C.CLM + C.CNM)) * V2;
+    F[5] = DEGRAD * (Q * CPHI - R * SPHI);
+    F[6] = DEGRAD * (P + TTHE * (Q * SPHI + R * CPHI));
+    F[7] = U[7] * ((ax * CA + az * SA) * CB + ay * SB);
+    return F;
+}
+
+template <class T>
+Coefficients as_coefficients(const Totals<T>& t) {
+    return {value(t.CX), value(t.CY), value(t.CZ), value(t.CLM), value(t.CMM), value(t.CNM)};
+}
+
+}  // namespace
+
+FastModel::FastModel(ModelVariant variant) : variant_(std::move(variant)) {}
+
+StateVector FastModel::rhs(const StateVector& u, const ParamVector& p, Coefficients* coefficients) const {
+    std::array<double, 8> U, PAR;
+    for (int i = 0; i < 8; ++i) {
+        U[i] = u[i];
+        PAR[i] = p[i];
+    }
+    Totals<double> C;
+    const auto F = funx(variant_, U, PAR, C);
+    if (coefficients) *coefficients = as_coefficients(C);
+    return StateVector(F.data());
+}
+
+StateVector FastModel::rhs_and_jacobians(const StateVector& u, const ParamVector& p, Jacobians& jac,
+                                         Coefficients* coefficients) const {
+    std::array<Dual, 8> U, PAR;
+    for (int i = 0; i < 8; ++i) {
+        U[i] = Dual::input(u[i], i);
+        PAR[i] = Dual::input(p[i], 8 + i);
+    }
+    Totals<Dual> C;
+    const auto F = funx(variant_, U, PAR, C);
+    if (coefficients) *coefficients = as_coefficients(C);
+    StateVector f;
+    for (int i = 0; i < 8; ++i) {
+        f[i] = F[i].v;
+        jac.states.row(i) = F[i].g.head<8>().transpose();
+        jac.params.row(i) = F[i].g.tail<8>().transpose();
+    }
+    return f;
+}
+
+}  // namespace f15::model
