@@ -22,6 +22,8 @@ f15_add_checks(f15_crosscheck_tests crosscheck
   crosscheck_spec_values.cpp
   crosscheck_generated.cpp)
 target_compile_definitions(f15_crosscheck_tests PRIVATE F15_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# The cross-checks call the fast form's generated families directly (model/src is private).
+target_include_directories(f15_crosscheck_tests PRIVATE ${CMAKE_SOURCE_DIR}/model/src)
 
 # The command-line tool's public input and output formats.
 f15_add_checks(f15_cli_tests cli cli_eval.cpp)
