@@ -179,7 +179,10 @@ int run_eval(std::istream& in, std::ostream& out, std::ostream& err) {
     json doc;
     try {
         doc = json::parse(buffer.str());
-    } catch (const json::parse_error& e) {
+    } catch (const json::out_of_range& e) {  // 1e999 and the like: JSON has no infinities
+        err << "f15check eval: stdin: a number is not finite (every number must be finite): " << e.what() << "\n";
+        return 2;
+    } catch (const json::exception& e) {
         err << "f15check eval: stdin is not valid JSON: " << e.what() << "\n";
         return 2;
     }

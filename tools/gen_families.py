@@ -204,7 +204,7 @@ def sec_partial(sec_vars, pows, j):
     return coef + (m if m else "1.0") if coef else (m if m else "1.0")
 
 
-def fast_piece(fam_name, pi, piece, variables, slots):
+def fast_piece(fam_name, pi, piece, variables, slots, output_scale):
     """Returns (value_code_lines, deriv_code_lines) computing v (and d[]) for one piece."""
     prim = variables[0]
     secs = variables[1:]
@@ -219,20 +219,31 @@ def fast_piece(fam_name, pi, piece, variables, slots):
         key = tuple(m["powers"].get(s, 0) for s in secs)
         deg = m["powers"].get(prim, 0)
         groups.setdefault(key, {}).setdefault(deg, []).append(slot)
-    val_lines = [f"[[maybe_unused]] const double x = {prim}" + (f" - ({float(shift)!r})" if shift else "") + ";"]
-    der_lines = list(val_lines)
+    extended = output_scale * piece_abs_sum_max(piece, prim, secs) > EXTENDED_ABS_SUM
+    if extended:
+        # Ill-conditioned piece (large cancelling terms): Horner in long double on the literals as
+        # long double, so the 11 extra bits absorb the cancellation; the partials stay in double.
+        xl = f"static_cast<long double>({prim})" + (f" - {ld_lit(shift_text(piece, prim))}" if shift else "")
+        val_lines = [f"[[maybe_unused]] const long double xl = {xl};"]
+        der_lines = list(val_lines) + ["[[maybe_unused]] const double x = static_cast<double>(xl);"]
+    else:
+        val_lines = [f"[[maybe_unused]] const double x = {prim}" + (f" - ({float(shift)!r})" if shift else "") + ";"]
+        der_lines = list(val_lines)
     vterms, dterms_prim, dterms_sec = [], [], [[] for _ in secs]
     for gi, (key, degs) in enumerate(sorted(groups.items())):
         n = max(degs)
         cs = [None] * (n + 1)
+        cls = [None] * (n + 1)
         dcs = [None] * max(n, 1)
         for deg, sl in degs.items():
             e = " + ".join(f"c[{s}]" for s in sl)
             e = e if len(sl) == 1 else f"({e})"
+            el = " + ".join(f"C[{s}]" for s in sl)
+            cls[deg] = el if len(sl) == 1 else f"({el})"
             cs[deg] = e
             if deg >= 1:
                 dcs[deg - 1] = e if deg == 1 else f"{float(deg)!r}*{e}"
-        h = horner(cs, x)
+        h = f"static_cast<double>({horner(cls, 'xl')})" if extended else horner(cs, x)
         dh = horner(dcs, x) if n >= 1 else "0.0"
         mono = sec_monomial(secs, key)
         val_lines.append(f"const double h{gi} = {h};")
@@ -253,6 +264,56 @@ def fast_piece(fam_name, pi, piece, variables, slots):
     return val_lines, der_lines
 
 
+# Pieces whose sum of |terms| exceeds this anywhere in the model's domain are evaluated in long
+# double: in double their cancellation would cost more than 1e-15 absolute in the coefficient,
+# which the dynamic pressure (K14 V^2 ~ 6e2 at 1000 ft/s) amplifies past the 1e-12 cross-check.
+EXTENDED_ABS_SUM = 4.0
+# Magnitude bounds of the variables over the model's domain (alpha -20..90 deg, |beta|, controls
+# <= 30 deg), in the fits' units.
+VARIABLE_RANGE = {"RAL": (-20 / 57.29577951, 90 / 57.29577951), "BETA": (-30.0, 30.0), "CL": (-0.02, 0.04)}
+SECONDARY_BOUND = {"RABET": 0.53, "RBETA": 0.53, "DELESR": 0.53, "RARUD": 0.53, "DAILA": 30.0}
+
+
+def piece_abs_sum_max(piece, prim, secs):
+    lo, hi = VARIABLE_RANGE[prim]
+    iv = piece["interval"]
+    if iv.get("lower") is not None:
+        lo = max(lo, iv["lower"])
+    if iv.get("upper") is not None:
+        hi = min(hi, iv["upper"])
+    if hi < lo:
+        return 0.0
+    shift = piece.get("shift", {}).get(prim, 0.0)
+    worst = 0.0
+    for k in range(401):
+        v = lo + (hi - lo) * k / 400
+        total = 0.0
+        for m in piece["monomials"]:
+            t = abs(m["coefficient"]) * abs(v - shift) ** m["powers"].get(prim, 0)
+            for sname in secs:
+                t *= SECONDARY_BOUND[sname] ** m["powers"].get(sname, 0)
+            total += t
+        worst = max(worst, total)
+    return worst
+
+
+def output_scale(fam):
+    """Largest factor the family is multiplied by in the assembly: per-degree derivatives multiply
+    a control or beta in degrees (up to 30 deg)."""
+    return 30.0 if fam.get("units") == "1/deg" else 1.0
+
+
+def shift_text(piece, prim):
+    """The printed text of a piece's shift (from its monomials' listing form or the test)."""
+    value = piece["shift"][prim]
+    return repr(value)
+
+
+def ld_lit(text):
+    t = text if not text.startswith(".") else "0" + text
+    return f"{t}L" if not t.startswith("-") else f"({t}L)"
+
+
 def fast_condition(var, tests):
     parts = []
     for op, t in tests:
@@ -271,7 +332,7 @@ def gen_fast(fams, spec):
         pieces = fam["pieces"]
         single = len(pieces) == 1 and pieces[0]["interval"].get("lower") is None and pieces[0]["interval"].get("upper") is None
         for pi, p in enumerate(pieces):
-            vl, dl = fast_piece(name, pi, p, variables, slots)
+            vl, dl = fast_piece(name, pi, p, variables, slots, output_scale(fam))
             if single:
                 vbody += vl
                 dbody += dl
@@ -287,9 +348,9 @@ def gen_fast(fams, spec):
             vbody.append("return std::numeric_limits<double>::quiet_NaN();")
             dbody.append("for (int i = 0; i < %d; ++i) d[i] = std::numeric_limits<double>::quiet_NaN();" % len(variables))
             dbody.append("return std::numeric_limits<double>::quiet_NaN();")
-        defs.append(f"inline double {name}(const double* c, {args}) {{")
+        defs.append(f"inline double {name}(const double* c, [[maybe_unused]] const long double* C, {args}) {{")
         defs += ["    " + l for l in vbody] + ["}\n"]
-        defs.append(f"inline double {name}_d(const double* c, {args}, double* d) {{")
+        defs.append(f"inline double {name}_d(const double* c, [[maybe_unused]] const long double* C, {args}, double* d) {{")
         defs += ["    " + l for l in dbody] + ["}\n"]
 
     # Numeric rejected candidates of the ambiguity table that replace exactly one tagged literal.
@@ -321,7 +382,9 @@ def gen_fast(fams, spec):
            "struct SlotInfo {\n    const char* family;\n    int piece;\n    int monomial;\n    const char* text;\n    const char* ambiguity;  // \"\" when unambiguous\n};",
            "extern const std::array<SlotInfo, kSlotCount> kSlotInfo;",
            "// The chosen (printed) values, in slot order.",
-           "extern const std::array<double, kSlotCount> kDefaultSlots;\n",
+           "extern const std::array<double, kSlotCount> kDefaultSlots;",
+           "// The same literals as long double, for the pieces evaluated in extended precision.",
+           "extern const std::array<long double, kSlotCount> kDefaultSlotsLong;\n",
            "// A numeric rejected candidate of the spec's ambiguity table, and the slot it replaces",
            "// (an ambiguity that covers several literals has one row per literal).",
            "struct LiteralCandidate {\n    const char* ambiguity;\n    const char* source;\n    std::size_t slot;\n    const char* text;\n    double value;\n};",
@@ -329,8 +392,9 @@ def gen_fast(fams, spec):
            "extern const std::array<LiteralCandidate, kCandidateCount> kLiteralCandidates;\n",
            "}  // namespace f15::model::generated"]
     hpp = [HEADER, "#pragma once\n", "// The fast form's polynomial families: Horner evaluation with exact partial derivatives.",
-           "// NAME(c, args) returns the value; NAME_d(c, args, d) also writes d[i] = dNAME/d(args[i]).",
-           "// c is the variant's literal table (f15/model/generated_slots.hpp); piece tests are the",
+           "// NAME(c, C, args) returns the value; NAME_d(c, C, args, d) also writes d[i] = dNAME/d(args[i]).",
+           "// c and C are the variant's literal table in double and long double (generated_slots.hpp);",
+           "// pieces with large cancelling terms run Horner in long double. Piece tests are the",
            "// listing's, rewritten so that the double comparison equals the exact decimal one.",
            "#include <limits>\n",
            "namespace f15::model::generated {\n"]
@@ -346,6 +410,10 @@ def gen_fast(fams, spec):
     cpp.append("const std::array<double, kSlotCount> kDefaultSlots = {{")
     for fam, pi, mi, text, amb in slots.rows:
         cpp.append(f"    {cpp_lit(text) if not text.startswith('-') else '-' + cpp_lit(text)},  // {fam} piece {pi + 1} #{mi + 1}")
+    cpp.append("}};\n")
+    cpp.append("const std::array<long double, kSlotCount> kDefaultSlotsLong = {{")
+    for fam, pi, mi, text, amb in slots.rows:
+        cpp.append(f"    {ld_lit(text if not text.startswith('-') else '-' + cpp_lit(text)) if text.startswith('-') else ld_lit(cpp_lit(text))},")
     cpp.append("}};\n")
     cpp.append("const std::array<LiteralCandidate, kCandidateCount> kLiteralCandidates = {{")
     for amb, src, slot, tok in candidates:

@@ -1,5 +1,5 @@
-include(Catch)
 find_package(Catch2 2.13 REQUIRED)
+include(Catch)  # catch_discover_tests, shipped with Catch2
 
 # Catch2's main, compiled once for every test binary.
 add_library(f15_catch_main OBJECT catch_main.cpp)

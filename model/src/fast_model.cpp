@@ -31,13 +31,19 @@ constexpr double CL_DIVISOR = 57.29578;
 constexpr double ENGINE_Y_FT = 25.5 / 12.0, ENGINE_Z_FT = 0.25 / 12.0, NOZZLE_X_FT = 20.219;
 
 // Evaluate a generated family at double or dual arguments.
+// The literal tables of a variant, as the generated families take them.
+struct Literals {
+    const double* c;
+    const long double* C;
+};
+
 template <auto Fv, auto Fd, class... A>
-auto family(const double* c, const A&... a) {
+auto family(const Literals& L, const A&... a) {
     if constexpr ((std::is_same_v<A, double> && ...)) {
-        return Fv(c, a...);
+        return Fv(L.c, L.C, a...);
     } else {
         double d[sizeof...(A)];
-        Dual out(Fd(c, value(a)..., d));
+        Dual out(Fd(L.c, L.C, value(a)..., d));
         int i = 0;
         ((out.g += d[i++] * a.g), ...);
         return out;
@@ -57,44 +63,53 @@ T lift(double v, double dv, const T& a) {
 }
 
 // CMMQ_NEW (alpha in deg) and its derivative: F1, F2, F3 blended by cubic ramps (spec section 7).
+// The polynomials cancel heavily (F2's terms reach 1e5 at 40 deg for a value of -14), so their
+// values are summed in long double; derivatives in double are ample for the Jacobian.
 void cmmq_new(double A, double& v, double& dv) {
-    static constexpr double f1[] = {-4.33509, -0.141624, 0.0946448, -0.00798481, -0.00168344, 0.000260037,
-                                    6.64054e-6, -2.20055e-6, -2.74413e-8, 7.14476e-9, 2.07046e-10};
-    static constexpr double f2[] = {-302.567, 106.288, -14.7034, 1.02524, -0.0393491, 0.00084082, -9.365e-6, 4.2355e-8};
-    static constexpr double f3[] = {1724.99, -158.944, 5.59729, -0.0949624, 0.000779066, -2.47982e-6};
-    auto horner = [A](const double* c, int n, double& p, double& dp) {
+    static constexpr long double f1[] = {-4.33509L, -0.141624L, 0.0946448L, -0.00798481L, -0.00168344L,
+                                         0.000260037L, 6.64054e-6L, -2.20055e-6L, -2.74413e-8L, 7.14476e-9L,
+                                         2.07046e-10L};
+    static constexpr long double f2[] = {-302.567L, 106.288L, -14.7034L, 1.02524L, -0.0393491L, 0.00084082L,
+                                         -9.365e-6L, 4.2355e-8L};
+    static constexpr long double f3[] = {1724.99L, -158.944L, 5.59729L, -0.0949624L, 0.000779066L, -2.47982e-6L};
+    auto horner = [A](const long double* c, int n, long double& p, double& dp) {
+        const long double a = A;
         p = c[n - 1];
         dp = 0.0;
         for (int k = n - 2; k >= 0; --k) {
-            dp = dp * A + p;
-            p = p * A + c[k];
+            dp = dp * A + static_cast<double>(p);
+            p = p * a + c[k];
         }
     };
     // Ramp 1 - a*(A-a0)^2 + b*(A-a0)^3 and its slope.
-    auto ramp = [A](double a0, double a, double b, double& r, double& dr) {
-        const double t = A - a0;
-        r = 1.0 - a * t * t + b * t * t * t;
-        dr = -2.0 * a * t + 3.0 * b * t * t;
+    auto ramp = [A](double a0, long double a, long double b, long double& r, double& dr) {
+        const long double t = static_cast<long double>(A) - a0;
+        r = 1.0L - a * t * t + b * t * t * t;
+        dr = static_cast<double>(-2.0L * a * t + 3.0L * b * t * t);
     };
-    double F1, dF1, F2, dF2, F3, dF3, R, dR;
+    long double F1, F2, F3, R, p;
+    double dF1, dF2, dF3, dR;
     if (A < 10.0) {
-        horner(f1, 11, v, dv);
+        horner(f1, 11, p, dv);
+        v = static_cast<double>(p);
     } else if (A < 12.0) {
         horner(f1, 11, F1, dF1);
         horner(f2, 8, F2, dF2);
-        ramp(10.0, 0.75, 0.25, R, dR);  // R1; R2 = 1 - R1
-        v = F1 * R + F2 * (1.0 - R);
-        dv = dF1 * R + dF2 * (1.0 - R) + (F1 - F2) * dR;
+        ramp(10.0, 0.75L, 0.25L, R, dR);  // R1; R2 = 1 - R1
+        v = static_cast<double>(F1 * R + F2 * (1.0L - R));
+        dv = dF1 * double(R) + dF2 * double(1.0L - R) + double(F1 - F2) * dR;
     } else if (A < 40.0) {
-        horner(f2, 8, v, dv);
+        horner(f2, 8, p, dv);
+        v = static_cast<double>(p);
     } else if (A < 45.0) {
         horner(f2, 8, F2, dF2);
         horner(f3, 6, F3, dF3);
-        ramp(40.0, 7.5 / 62.5, 1.0 / 62.5, R, dR);  // R3; R4 = 1 - R3
-        v = F2 * R + F3 * (1.0 - R);
-        dv = dF2 * R + dF3 * (1.0 - R) + (F2 - F3) * dR;
+        ramp(40.0, 7.5L / 62.5L, 1.0L / 62.5L, R, dR);  // R3; R4 = 1 - R3
+        v = static_cast<double>(F2 * R + F3 * (1.0L - R));
+        dv = dF2 * double(R) + dF3 * double(1.0L - R) + double(F2 - F3) * dR;
     } else {
-        horner(f3, 6, v, dv);
+        horner(f3, 6, p, dv);
+        v = static_cast<double>(p);
     }
 }
 
@@ -141,7 +156,7 @@ struct Totals {
 template <class T>
 Totals<T> coeff(const ModelVariant& var, const std::array<T, 8>& U, const std::array<T, 8>& PAR) {
     using std::abs, detail::abs, std::sin, detail::sin, std::cos, detail::cos;
-    const double* c = var.slots.data();
+    const Literals c{var.slots.data(), var.slots_long.data()};
     const T RAL = U[0] / DEGRAD;
     const T& BETA = U[1];
     const T RBETA = BETA / DEGRAD;

@@ -3,95 +3,100 @@
 #pragma once
 
 // The fast form's polynomial families: Horner evaluation with exact partial derivatives.
-// NAME(c, args) returns the value; NAME_d(c, args, d) also writes d[i] = dNAME/d(args[i]).
-// c is the variant's literal table (f15/model/generated_slots.hpp); piece tests are the
+// NAME(c, C, args) returns the value; NAME_d(c, C, args, d) also writes d[i] = dNAME/d(args[i]).
+// c and C are the variant's literal table in double and long double (generated_slots.hpp);
+// pieces with large cancelling terms run Horner in long double. Piece tests are the
 // listing's, rewritten so that the double comparison equals the exact decimal one.
 #include <limits>
 
 namespace f15::model::generated {
 
-inline double CFZ1(const double* c, double RAL, double DELESR) {
-    [[maybe_unused]] const double x = RAL;
-    const double h0 = c[0] + x*(c[1] + x*(c[2] + x*(c[3] + x*(c[4]))));
-    const double h1 = c[5];
-    const double h2 = c[6];
+inline double CFZ1(const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR) {
+    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+    const double h0 = static_cast<double>(C[0] + xl*(C[1] + xl*(C[2] + xl*(C[3] + xl*(C[4])))));
+    const double h1 = static_cast<double>(C[5]);
+    const double h2 = static_cast<double>(C[6]);
     return h0 + h1*DELESR + h2*DELESR*DELESR;
 }
 
-inline double CFZ1_d(const double* c, double RAL, double DELESR, double* d) {
-    [[maybe_unused]] const double x = RAL;
-    const double h0 = c[0] + x*(c[1] + x*(c[2] + x*(c[3] + x*(c[4]))));
+inline double CFZ1_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR, double* d) {
+    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+    [[maybe_unused]] const double x = static_cast<double>(xl);
+    const double h0 = static_cast<double>(C[0] + xl*(C[1] + xl*(C[2] + xl*(C[3] + xl*(C[4])))));
     const double dh0 = c[1] + x*(2.0*c[2] + x*(3.0*c[3] + x*(4.0*c[4])));
-    const double h1 = c[5];
-    const double h2 = c[6];
+    const double h1 = static_cast<double>(C[5]);
+    const double h2 = static_cast<double>(C[6]);
     d[0] = dh0;
     d[1] = h1 + h2*2.0*DELESR;
     return h0 + h1*DELESR + h2*DELESR*DELESR;
 }
 
-inline double CFX1(const double* c, double CL) {
-    [[maybe_unused]] const double x = CL;
-    const double h0 = c[7] + x*(c[8] + x*(c[9] + x*(c[10] + x*(c[11]))));
+inline double CFX1(const double* c, [[maybe_unused]] const long double* C, double CL) {
+    [[maybe_unused]] const long double xl = static_cast<long double>(CL);
+    const double h0 = static_cast<double>(C[7] + xl*(C[8] + xl*(C[9] + xl*(C[10] + xl*(C[11])))));
     return h0;
 }
 
-inline double CFX1_d(const double* c, double CL, double* d) {
-    [[maybe_unused]] const double x = CL;
-    const double h0 = c[7] + x*(c[8] + x*(c[9] + x*(c[10] + x*(c[11]))));
+inline double CFX1_d(const double* c, [[maybe_unused]] const long double* C, double CL, double* d) {
+    [[maybe_unused]] const long double xl = static_cast<long double>(CL);
+    [[maybe_unused]] const double x = static_cast<double>(xl);
+    const double h0 = static_cast<double>(C[7] + xl*(C[8] + xl*(C[9] + xl*(C[10] + xl*(C[11])))));
     const double dh0 = c[8] + x*(2.0*c[9] + x*(3.0*c[10] + x*(4.0*c[11])));
     d[0] = dh0;
     return h0;
 }
 
-inline double CFX2(const double* c, double RAL, double DELESR) {
-    [[maybe_unused]] const double x = RAL;
-    const double h0 = (c[12] + c[19]) + x*(c[13] + x*(c[14] + x*(c[15] + x*(c[16]))));
-    const double h1 = c[17];
-    const double h2 = c[18];
+inline double CFX2(const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR) {
+    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+    const double h0 = static_cast<double>((C[12] + C[19]) + xl*(C[13] + xl*(C[14] + xl*(C[15] + xl*(C[16])))));
+    const double h1 = static_cast<double>(C[17]);
+    const double h2 = static_cast<double>(C[18]);
     return h0 + h1*DELESR + h2*DELESR*DELESR;
 }
 
-inline double CFX2_d(const double* c, double RAL, double DELESR, double* d) {
-    [[maybe_unused]] const double x = RAL;
-    const double h0 = (c[12] + c[19]) + x*(c[13] + x*(c[14] + x*(c[15] + x*(c[16]))));
+inline double CFX2_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR, double* d) {
+    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+    [[maybe_unused]] const double x = static_cast<double>(xl);
+    const double h0 = static_cast<double>((C[12] + C[19]) + xl*(C[13] + xl*(C[14] + xl*(C[15] + xl*(C[16])))));
     const double dh0 = c[13] + x*(2.0*c[14] + x*(3.0*c[15] + x*(4.0*c[16])));
-    const double h1 = c[17];
-    const double h2 = c[18];
+    const double h1 = static_cast<double>(C[17]);
+    const double h2 = static_cast<double>(C[18]);
     d[0] = dh0;
     d[1] = h1 + h2*2.0*DELESR;
     return h0 + h1*DELESR + h2*DELESR*DELESR;
 }
 
-inline double CFY1(const double* c, double RAL, double RABET, double DELESR) {
-    [[maybe_unused]] const double x = RAL;
-    const double h0 = c[20] + x*(c[21] + x*(c[22] + x*(c[23] + x*(c[24] + x*(c[25] + x*(c[26]))))));
-    const double h1 = c[32] + x*(c[30]);
-    const double h2 = c[28] + x*(c[27]);
-    const double h3 = c[31];
-    const double h4 = c[29];
+inline double CFY1(const double* c, [[maybe_unused]] const long double* C, double RAL, double RABET, double DELESR) {
+    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+    const double h0 = static_cast<double>(C[20] + xl*(C[21] + xl*(C[22] + xl*(C[23] + xl*(C[24] + xl*(C[25] + xl*(C[26])))))));
+    const double h1 = static_cast<double>(C[32] + xl*(C[30]));
+    const double h2 = static_cast<double>(C[28] + xl*(C[27]));
+    const double h3 = static_cast<double>(C[31]);
+    const double h4 = static_cast<double>(C[29]);
     return h0 + h1*DELESR + h2*RABET + h3*RABET*DELESR + h4*RABET*RABET;
 }
 
-inline double CFY1_d(const double* c, double RAL, double RABET, double DELESR, double* d) {
-    [[maybe_unused]] const double x = RAL;
-    const double h0 = c[20] + x*(c[21] + x*(c[22] + x*(c[23] + x*(c[24] + x*(c[25] + x*(c[26]))))));
+inline double CFY1_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double RABET, double DELESR, double* d) {
+    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+    [[maybe_unused]] const double x = static_cast<double>(xl);
+    const double h0 = static_cast<double>(C[20] + xl*(C[21] + xl*(C[22] + xl*(C[23] + xl*(C[24] + xl*(C[25] + xl*(C[26])))))));
     const double dh0 = c[21] + x*(2.0*c[22] + x*(3.0*c[23] + x*(4.0*c[24] + x*(5.0*c[25] + x*(6.0*c[26])))));
-    const double h1 = c[32] + x*(c[30]);
+    const double h1 = static_cast<double>(C[32] + xl*(C[30]));
     const double dh1 = c[30];
-    const double h2 = c[28] + x*(c[27]);
+    const double h2 = static_cast<double>(C[28] + xl*(C[27]));
     const double dh2 = c[27];
-    const double h3 = c[31];
-    const double h4 = c[29];
+    const double h3 = static_cast<double>(C[31]);
+    const double h4 = static_cast<double>(C[29]);
     d[0] = dh0 + dh1*DELESR + dh2*RABET;
     d[1] = h2 + h3*DELESR + h4*2.0*RABET;
     d[2] = h1 + h3*RABET;
     return h0 + h1*DELESR + h2*RABET + h3*RABET*DELESR + h4*RABET*RABET;
 }
 
-inline double CFYP(const double* c, double RAL) {
+inline double CFYP(const double* c, [[maybe_unused]] const long double* C, double RAL) {
     if ((RAL <= 0.52359998)) {  // listing: RAL .LT. .52359998
-        [[maybe_unused]] const double x = RAL;
-        const double h0 = c[33] + x*(c[34] + x*(c[35] + x*(c[36] + x*(c[37] + x*(c[38] + x*(c[39] + x*(c[40] + x*(c[41] + x*(c[42])))))))));
+        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+        const double h0 = static_cast<double>(C[33] + xl*(C[34] + xl*(C[35] + xl*(C[36] + xl*(C[37] + xl*(C[38] + xl*(C[39] + xl*(C[40] + xl*(C[41] + xl*(C[42]))))))))));
         return h0;
     }
     if ((RAL > 0.52359998) && (RAL <= 0.610865)) {  // listing: (RAL .GE. .52359998) .AND. (RAL .LE. .610865)
@@ -107,10 +112,11 @@ inline double CFYP(const double* c, double RAL) {
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CFYP_d(const double* c, double RAL, double* d) {
+inline double CFYP_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double* d) {
     if ((RAL <= 0.52359998)) {
-        [[maybe_unused]] const double x = RAL;
-        const double h0 = c[33] + x*(c[34] + x*(c[35] + x*(c[36] + x*(c[37] + x*(c[38] + x*(c[39] + x*(c[40] + x*(c[41] + x*(c[42])))))))));
+        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+        [[maybe_unused]] const double x = static_cast<double>(xl);
+        const double h0 = static_cast<double>(C[33] + xl*(C[34] + xl*(C[35] + xl*(C[36] + xl*(C[37] + xl*(C[38] + xl*(C[39] + xl*(C[40] + xl*(C[41] + xl*(C[42]))))))))));
         const double dh0 = c[34] + x*(2.0*c[35] + x*(3.0*c[36] + x*(4.0*c[37] + x*(5.0*c[38] + x*(6.0*c[39] + x*(7.0*c[40] + x*(8.0*c[41] + x*(9.0*c[42]))))))));
         d[0] = dh0;
         return h0;
@@ -132,7 +138,7 @@ inline double CFYP_d(const double* c, double RAL, double* d) {
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CFYR(const double* c, double RAL) {
+inline double CFYR(const double* c, [[maybe_unused]] const long double* C, double RAL) {
     if ((RAL < -0.06981)) {  // listing: RAL .LT. -0.06981
         [[maybe_unused]] const double x = RAL;
         const double h0 = c[48];
@@ -144,8 +150,8 @@ inline double CFYR(const double* c, double RAL) {
         return h0;
     }
     if ((RAL >= 0.0) && (RAL < 0.523599)) {  // listing: (RAL .GE. 0.0) .AND. (RAL .LE. 0.523599)
-        [[maybe_unused]] const double x = RAL;
-        const double h0 = c[52] + x*(c[53] + x*(c[54] + x*(c[55] + x*(c[56] + x*(c[57] + x*(c[58] + x*(c[59])))))));
+        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+        const double h0 = static_cast<double>(C[52] + xl*(C[53] + xl*(C[54] + xl*(C[55] + xl*(C[56] + xl*(C[57] + xl*(C[58] + xl*(C[59]))))))));
         return h0;
     }
     if ((RAL >= 0.523599) && (RAL < 0.61087)) {  // listing: (RAL .GT. 0.523599) .AND. (RAL .LE. 0.61087)
@@ -161,7 +167,7 @@ inline double CFYR(const double* c, double RAL) {
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CFYR_d(const double* c, double RAL, double* d) {
+inline double CFYR_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double* d) {
     if ((RAL < -0.06981)) {
         [[maybe_unused]] const double x = RAL;
         const double h0 = c[48];
@@ -176,8 +182,9 @@ inline double CFYR_d(const double* c, double RAL, double* d) {
         return h0;
     }
     if ((RAL >= 0.0) && (RAL < 0.523599)) {
-        [[maybe_unused]] const double x = RAL;
-        const double h0 = c[52] + x*(c[53] + x*(c[54] + x*(c[55] + x*(c[56] + x*(c[57] + x*(c[58] + x*(c[59])))))));
+        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+        [[maybe_unused]] const double x = static_cast<double>(xl);
+        const double h0 = static_cast<double>(C[52] + xl*(C[53] + xl*(C[54] + xl*(C[55] + xl*(C[56] + xl*(C[57] + xl*(C[58] + xl*(C[59]))))))));
         const double dh0 = c[53] + x*(2.0*c[54] + x*(3.0*c[55] + x*(4.0*c[56] + x*(5.0*c[57] + x*(6.0*c[58] + x*(7.0*c[59]))))));
         d[0] = dh0;
         return h0;
@@ -199,7 +206,7 @@ inline double CFYR_d(const double* c, double RAL, double* d) {
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CYDAD(const double* c, double RAL) {
+inline double CYDAD(const double* c, [[maybe_unused]] const long double* C, double RAL) {
     if ((RAL <= 0.55851)) {  // listing: RAL .LT. 0.55851
         [[maybe_unused]] const double x = RAL;
         const double h0 = c[65] + x*(c[66] + x*(c[67] + x*(c[68] + x*(c[69] + x*(c[70] + x*(c[71] + x*(c[72] + x*(c[73]))))))));
@@ -211,14 +218,14 @@ inline double CYDAD(const double* c, double RAL) {
         return h0;
     }
     if ((RAL >= 0.61087)) {  // listing: RAL .GE. 0.61087
-        [[maybe_unused]] const double x = RAL;
-        const double h0 = c[78] + x*(c[79] + x*(c[80] + x*(c[81] + x*(c[82] + x*(c[83] + x*(x*(c[84] + x*(x*(c[85])))))))));
+        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+        const double h0 = static_cast<double>(C[78] + xl*(C[79] + xl*(C[80] + xl*(C[81] + xl*(C[82] + xl*(C[83] + xl*(xl*(C[84] + xl*(xl*(C[85]))))))))));
         return h0;
     }
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CYDAD_d(const double* c, double RAL, double* d) {
+inline double CYDAD_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double* d) {
     if ((RAL <= 0.55851)) {
         [[maybe_unused]] const double x = RAL;
         const double h0 = c[65] + x*(c[66] + x*(c[67] + x*(c[68] + x*(c[69] + x*(c[70] + x*(c[71] + x*(c[72] + x*(c[73]))))))));
@@ -234,8 +241,9 @@ inline double CYDAD_d(const double* c, double RAL, double* d) {
         return h0;
     }
     if ((RAL >= 0.61087)) {
-        [[maybe_unused]] const double x = RAL;
-        const double h0 = c[78] + x*(c[79] + x*(c[80] + x*(c[81] + x*(c[82] + x*(c[83] + x*(x*(c[84] + x*(x*(c[85])))))))));
+        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+        [[maybe_unused]] const double x = static_cast<double>(xl);
+        const double h0 = static_cast<double>(C[78] + xl*(C[79] + xl*(C[80] + xl*(C[81] + xl*(C[82] + xl*(C[83] + xl*(xl*(C[84] + xl*(xl*(C[85]))))))))));
         const double dh0 = c[79] + x*(2.0*c[80] + x*(3.0*c[81] + x*(4.0*c[82] + x*(5.0*c[83] + x*(x*(7.0*c[84] + x*(x*(9.0*c[85]))))))));
         d[0] = dh0;
         return h0;
@@ -244,82 +252,85 @@ inline double CYDAD_d(const double* c, double RAL, double* d) {
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CYDRD(const double* c, double RAL, double RARUD) {
-    [[maybe_unused]] const double x = RAL;
-    const double h0 = c[86] + x*(c[87] + x*(c[88] + x*(c[89] + x*(c[90] + x*(c[91] + x*(c[92] + x*(c[93])))))));
-    const double h1 = c[95] + x*(c[94]);
-    const double h2 = c[96];
-    const double h3 = c[97];
+inline double CYDRD(const double* c, [[maybe_unused]] const long double* C, double RAL, double RARUD) {
+    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+    const double h0 = static_cast<double>(C[86] + xl*(C[87] + xl*(C[88] + xl*(C[89] + xl*(C[90] + xl*(C[91] + xl*(C[92] + xl*(C[93]))))))));
+    const double h1 = static_cast<double>(C[95] + xl*(C[94]));
+    const double h2 = static_cast<double>(C[96]);
+    const double h3 = static_cast<double>(C[97]);
     return h0 + h1*RARUD + h2*RARUD*RARUD + h3*RARUD*RARUD*RARUD;
 }
 
-inline double CYDRD_d(const double* c, double RAL, double RARUD, double* d) {
-    [[maybe_unused]] const double x = RAL;
-    const double h0 = c[86] + x*(c[87] + x*(c[88] + x*(c[89] + x*(c[90] + x*(c[91] + x*(c[92] + x*(c[93])))))));
+inline double CYDRD_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double RARUD, double* d) {
+    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+    [[maybe_unused]] const double x = static_cast<double>(xl);
+    const double h0 = static_cast<double>(C[86] + xl*(C[87] + xl*(C[88] + xl*(C[89] + xl*(C[90] + xl*(C[91] + xl*(C[92] + xl*(C[93]))))))));
     const double dh0 = c[87] + x*(2.0*c[88] + x*(3.0*c[89] + x*(4.0*c[90] + x*(5.0*c[91] + x*(6.0*c[92] + x*(7.0*c[93]))))));
-    const double h1 = c[95] + x*(c[94]);
+    const double h1 = static_cast<double>(C[95] + xl*(C[94]));
     const double dh1 = c[94];
-    const double h2 = c[96];
-    const double h3 = c[97];
+    const double h2 = static_cast<double>(C[96]);
+    const double h3 = static_cast<double>(C[97]);
     d[0] = dh0 + dh1*RARUD;
     d[1] = h1 + h2*2.0*RARUD + h3*3.0*RARUD*RARUD;
     return h0 + h1*RARUD + h2*RARUD*RARUD + h3*RARUD*RARUD*RARUD;
 }
 
-inline double CYDTD(const double* c, double RAL, double DELESR) {
-    [[maybe_unused]] const double x = RAL;
-    const double h0 = c[98] + x*(c[99] + x*(c[100] + x*(c[101] + x*(c[102] + x*(c[103] + x*(c[104] + x*(c[105] + x*(c[106]))))))));
-    const double h1 = c[112] + x*(x*(c[110] + x*(c[107])));
-    const double h2 = c[113] + x*(c[109] + x*(c[108]));
-    const double h3 = c[114] + x*(c[111]);
-    const double h4 = c[115];
-    const double h5 = c[116];
+inline double CYDTD(const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR) {
+    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+    const double h0 = static_cast<double>(C[98] + xl*(C[99] + xl*(C[100] + xl*(C[101] + xl*(C[102] + xl*(C[103] + xl*(C[104] + xl*(C[105] + xl*(C[106])))))))));
+    const double h1 = static_cast<double>(C[112] + xl*(xl*(C[110] + xl*(C[107]))));
+    const double h2 = static_cast<double>(C[113] + xl*(C[109] + xl*(C[108])));
+    const double h3 = static_cast<double>(C[114] + xl*(C[111]));
+    const double h4 = static_cast<double>(C[115]);
+    const double h5 = static_cast<double>(C[116]);
     return h0 + h1*DELESR + h2*DELESR*DELESR + h3*DELESR*DELESR*DELESR + h4*DELESR*DELESR*DELESR*DELESR + h5*DELESR*DELESR*DELESR*DELESR*DELESR;
 }
 
-inline double CYDTD_d(const double* c, double RAL, double DELESR, double* d) {
-    [[maybe_unused]] const double x = RAL;
-    const double h0 = c[98] + x*(c[99] + x*(c[100] + x*(c[101] + x*(c[102] + x*(c[103] + x*(c[104] + x*(c[105] + x*(c[106]))))))));
+inline double CYDTD_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR, double* d) {
+    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+    [[maybe_unused]] const double x = static_cast<double>(xl);
+    const double h0 = static_cast<double>(C[98] + xl*(C[99] + xl*(C[100] + xl*(C[101] + xl*(C[102] + xl*(C[103] + xl*(C[104] + xl*(C[105] + xl*(C[106])))))))));
     const double dh0 = c[99] + x*(2.0*c[100] + x*(3.0*c[101] + x*(4.0*c[102] + x*(5.0*c[103] + x*(6.0*c[104] + x*(7.0*c[105] + x*(8.0*c[106])))))));
-    const double h1 = c[112] + x*(x*(c[110] + x*(c[107])));
+    const double h1 = static_cast<double>(C[112] + xl*(xl*(C[110] + xl*(C[107]))));
     const double dh1 = x*(2.0*c[110] + x*(3.0*c[107]));
-    const double h2 = c[113] + x*(c[109] + x*(c[108]));
+    const double h2 = static_cast<double>(C[113] + xl*(C[109] + xl*(C[108])));
     const double dh2 = c[109] + x*(2.0*c[108]);
-    const double h3 = c[114] + x*(c[111]);
+    const double h3 = static_cast<double>(C[114] + xl*(C[111]));
     const double dh3 = c[111];
-    const double h4 = c[115];
-    const double h5 = c[116];
+    const double h4 = static_cast<double>(C[115]);
+    const double h5 = static_cast<double>(C[116]);
     d[0] = dh0 + dh1*DELESR + dh2*DELESR*DELESR + dh3*DELESR*DELESR*DELESR;
     d[1] = h1 + h2*2.0*DELESR + h3*3.0*DELESR*DELESR + h4*4.0*DELESR*DELESR*DELESR + h5*5.0*DELESR*DELESR*DELESR*DELESR;
     return h0 + h1*DELESR + h2*DELESR*DELESR + h3*DELESR*DELESR*DELESR + h4*DELESR*DELESR*DELESR*DELESR + h5*DELESR*DELESR*DELESR*DELESR*DELESR;
 }
 
-inline double CML1(const double* c, double RAL, double RABET) {
-    [[maybe_unused]] const double x = RAL;
-    const double h0 = c[117] + x*(c[118] + x*(c[119] + x*(c[120] + x*(c[121] + x*(c[122] + x*(c[123] + x*(c[124])))))));
-    const double h1 = c[126] + x*(c[125]);
-    const double h2 = c[127];
-    const double h3 = c[128];
+inline double CML1(const double* c, [[maybe_unused]] const long double* C, double RAL, double RABET) {
+    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+    const double h0 = static_cast<double>(C[117] + xl*(C[118] + xl*(C[119] + xl*(C[120] + xl*(C[121] + xl*(C[122] + xl*(C[123] + xl*(C[124]))))))));
+    const double h1 = static_cast<double>(C[126] + xl*(C[125]));
+    const double h2 = static_cast<double>(C[127]);
+    const double h3 = static_cast<double>(C[128]);
     return h0 + h1*RABET + h2*RABET*RABET + h3*RABET*RABET*RABET;
 }
 
-inline double CML1_d(const double* c, double RAL, double RABET, double* d) {
-    [[maybe_unused]] const double x = RAL;
-    const double h0 = c[117] + x*(c[118] + x*(c[119] + x*(c[120] + x*(c[121] + x*(c[122] + x*(c[123] + x*(c[124])))))));
+inline double CML1_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double RABET, double* d) {
+    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+    [[maybe_unused]] const double x = static_cast<double>(xl);
+    const double h0 = static_cast<double>(C[117] + xl*(C[118] + xl*(C[119] + xl*(C[120] + xl*(C[121] + xl*(C[122] + xl*(C[123] + xl*(C[124]))))))));
     const double dh0 = c[118] + x*(2.0*c[119] + x*(3.0*c[120] + x*(4.0*c[121] + x*(5.0*c[122] + x*(6.0*c[123] + x*(7.0*c[124]))))));
-    const double h1 = c[126] + x*(c[125]);
+    const double h1 = static_cast<double>(C[126] + xl*(C[125]));
     const double dh1 = c[125];
-    const double h2 = c[127];
-    const double h3 = c[128];
+    const double h2 = static_cast<double>(C[127]);
+    const double h3 = static_cast<double>(C[128]);
     d[0] = dh0 + dh1*RABET;
     d[1] = h1 + h2*2.0*RABET + h3*3.0*RABET*RABET;
     return h0 + h1*RABET + h2*RABET*RABET + h3*RABET*RABET*RABET;
 }
 
-inline double CMLP(const double* c, double RAL) {
+inline double CMLP(const double* c, [[maybe_unused]] const long double* C, double RAL) {
     if ((RAL <= 0.29671)) {  // listing: RAL .LT. 0.29671
-        [[maybe_unused]] const double x = RAL;
-        const double h0 = c[129] + x*(c[130] + x*(c[131] + x*(c[132] + x*(c[133] + x*(c[134] + x*(c[135] + x*(c[136] + x*(c[137]))))))));
+        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+        const double h0 = static_cast<double>(C[129] + xl*(C[130] + xl*(C[131] + xl*(C[132] + xl*(C[133] + xl*(C[134] + xl*(C[135] + xl*(C[136] + xl*(C[137])))))))));
         return h0;
     }
     if ((RAL > 0.29671) && (RAL <= 0.34907)) {  // listing: (RAL .GE. 0.29671) .AND. (RAL .LT. 0.34907)
@@ -328,17 +339,18 @@ inline double CMLP(const double* c, double RAL) {
         return h0;
     }
     if ((RAL > 0.34907)) {  // listing: RAL .GE. 0.34907
-        [[maybe_unused]] const double x = RAL;
-        const double h0 = c[142] + x*(c[143] + x*(c[144] + x*(c[145] + x*(c[146] + x*(c[147])))));
+        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+        const double h0 = static_cast<double>(C[142] + xl*(C[143] + xl*(C[144] + xl*(C[145] + xl*(C[146] + xl*(C[147]))))));
         return h0;
     }
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CMLP_d(const double* c, double RAL, double* d) {
+inline double CMLP_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double* d) {
     if ((RAL <= 0.29671)) {
-        [[maybe_unused]] const double x = RAL;
-        const double h0 = c[129] + x*(c[130] + x*(c[131] + x*(c[132] + x*(c[133] + x*(c[134] + x*(c[135] + x*(c[136] + x*(c[137]))))))));
+        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+        [[maybe_unused]] const double x = static_cast<double>(xl);
+        const double h0 = static_cast<double>(C[129] + xl*(C[130] + xl*(C[131] + xl*(C[132] + xl*(C[133] + xl*(C[134] + xl*(C[135] + xl*(C[136] + xl*(C[137])))))))));
         const double dh0 = c[130] + x*(2.0*c[131] + x*(3.0*c[132] + x*(4.0*c[133] + x*(5.0*c[134] + x*(6.0*c[135] + x*(7.0*c[136] + x*(8.0*c[137])))))));
         d[0] = dh0;
         return h0;
@@ -351,8 +363,9 @@ inline double CMLP_d(const double* c, double RAL, double* d) {
         return h0;
     }
     if ((RAL > 0.34907)) {
-        [[maybe_unused]] const double x = RAL;
-        const double h0 = c[142] + x*(c[143] + x*(c[144] + x*(c[145] + x*(c[146] + x*(c[147])))));
+        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+        [[maybe_unused]] const double x = static_cast<double>(xl);
+        const double h0 = static_cast<double>(C[142] + xl*(C[143] + xl*(C[144] + xl*(C[145] + xl*(C[146] + xl*(C[147]))))));
         const double dh0 = c[143] + x*(2.0*c[144] + x*(3.0*c[145] + x*(4.0*c[146] + x*(5.0*c[147]))));
         d[0] = dh0;
         return h0;
@@ -361,10 +374,10 @@ inline double CMLP_d(const double* c, double RAL, double* d) {
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CMLR(const double* c, double RAL) {
+inline double CMLR(const double* c, [[maybe_unused]] const long double* C, double RAL) {
     if ((RAL <= 0.7854)) {  // listing: RAL .LT. 0.7854
-        [[maybe_unused]] const double x = RAL;
-        const double h0 = c[148] + x*(c[149] + x*(c[150] + x*(c[151] + x*(c[152] + x*(c[153] + x*(c[154] + x*(c[155] + x*(c[156]))))))));
+        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+        const double h0 = static_cast<double>(C[148] + xl*(C[149] + xl*(C[150] + xl*(C[151] + xl*(C[152] + xl*(C[153] + xl*(C[154] + xl*(C[155] + xl*(C[156])))))))));
         return h0;
     }
     if ((RAL > 0.7854) && (RAL <= 0.87266)) {  // listing: (RAL .GE. 0.7854) .AND. (RAL .LE. 0.87266)
@@ -373,17 +386,18 @@ inline double CMLR(const double* c, double RAL) {
         return h0;
     }
     if ((RAL > 0.87266)) {  // listing: RAL .GT. 0.87266
-        [[maybe_unused]] const double x = RAL;
-        const double h0 = c[161] + x*(c[162] + x*(c[163] + x*(c[164] + x*(c[165] + x*(x*(c[166] + x*(x*(x*(c[167])))))))));
+        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+        const double h0 = static_cast<double>(C[161] + xl*(C[162] + xl*(C[163] + xl*(C[164] + xl*(C[165] + xl*(xl*(C[166] + xl*(xl*(xl*(C[167]))))))))));
         return h0;
     }
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CMLR_d(const double* c, double RAL, double* d) {
+inline double CMLR_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double* d) {
     if ((RAL <= 0.7854)) {
-        [[maybe_unused]] const double x = RAL;
-        const double h0 = c[148] + x*(c[149] + x*(c[150] + x*(c[151] + x*(c[152] + x*(c[153] + x*(c[154] + x*(c[155] + x*(c[156]))))))));
+        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+        [[maybe_unused]] const double x = static_cast<double>(xl);
+        const double h0 = static_cast<double>(C[148] + xl*(C[149] + xl*(C[150] + xl*(C[151] + xl*(C[152] + xl*(C[153] + xl*(C[154] + xl*(C[155] + xl*(C[156])))))))));
         const double dh0 = c[149] + x*(2.0*c[150] + x*(3.0*c[151] + x*(4.0*c[152] + x*(5.0*c[153] + x*(6.0*c[154] + x*(7.0*c[155] + x*(8.0*c[156])))))));
         d[0] = dh0;
         return h0;
@@ -396,8 +410,9 @@ inline double CMLR_d(const double* c, double RAL, double* d) {
         return h0;
     }
     if ((RAL > 0.87266)) {
-        [[maybe_unused]] const double x = RAL;
-        const double h0 = c[161] + x*(c[162] + x*(c[163] + x*(c[164] + x*(c[165] + x*(x*(c[166] + x*(x*(x*(c[167])))))))));
+        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+        [[maybe_unused]] const double x = static_cast<double>(xl);
+        const double h0 = static_cast<double>(C[161] + xl*(C[162] + xl*(C[163] + xl*(C[164] + xl*(C[165] + xl*(xl*(C[166] + xl*(xl*(xl*(C[167]))))))))));
         const double dh0 = c[162] + x*(2.0*c[163] + x*(3.0*c[164] + x*(4.0*c[165] + x*(x*(6.0*c[166] + x*(x*(x*(9.0*c[167]))))))));
         d[0] = dh0;
         return h0;
@@ -406,75 +421,78 @@ inline double CMLR_d(const double* c, double RAL, double* d) {
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CLDAD(const double* c, double RAL, double DELESR) {
-    [[maybe_unused]] const double x = RAL;
-    const double h0 = c[168] + x*(c[169] + x*(c[170] + x*(c[171] + x*(c[172] + x*(c[173] + x*(c[174] + x*(c[175])))))));
-    const double h1 = c[177] + x*(c[176]);
+inline double CLDAD(const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR) {
+    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+    const double h0 = static_cast<double>(C[168] + xl*(C[169] + xl*(C[170] + xl*(C[171] + xl*(C[172] + xl*(C[173] + xl*(C[174] + xl*(C[175]))))))));
+    const double h1 = static_cast<double>(C[177] + xl*(C[176]));
     return h0 + h1*DELESR;
 }
 
-inline double CLDAD_d(const double* c, double RAL, double DELESR, double* d) {
-    [[maybe_unused]] const double x = RAL;
-    const double h0 = c[168] + x*(c[169] + x*(c[170] + x*(c[171] + x*(c[172] + x*(c[173] + x*(c[174] + x*(c[175])))))));
+inline double CLDAD_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR, double* d) {
+    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+    [[maybe_unused]] const double x = static_cast<double>(xl);
+    const double h0 = static_cast<double>(C[168] + xl*(C[169] + xl*(C[170] + xl*(C[171] + xl*(C[172] + xl*(C[173] + xl*(C[174] + xl*(C[175]))))))));
     const double dh0 = c[169] + x*(2.0*c[170] + x*(3.0*c[171] + x*(4.0*c[172] + x*(5.0*c[173] + x*(6.0*c[174] + x*(7.0*c[175]))))));
-    const double h1 = c[177] + x*(c[176]);
+    const double h1 = static_cast<double>(C[177] + xl*(C[176]));
     const double dh1 = c[176];
     d[0] = dh0 + dh1*DELESR;
     d[1] = h1;
     return h0 + h1*DELESR;
 }
 
-inline double CLDRD(const double* c, double RAL, double RARUD) {
-    [[maybe_unused]] const double x = RAL;
-    const double h0 = c[178] + x*(c[179] + x*(c[180] + x*(c[181] + x*(c[182] + x*(c[183] + x*(c[184] + x*(c[185])))))));
-    const double h1 = c[187] + x*(c[186]);
-    const double h2 = c[188];
-    const double h3 = c[189];
+inline double CLDRD(const double* c, [[maybe_unused]] const long double* C, double RAL, double RARUD) {
+    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+    const double h0 = static_cast<double>(C[178] + xl*(C[179] + xl*(C[180] + xl*(C[181] + xl*(C[182] + xl*(C[183] + xl*(C[184] + xl*(C[185]))))))));
+    const double h1 = static_cast<double>(C[187] + xl*(C[186]));
+    const double h2 = static_cast<double>(C[188]);
+    const double h3 = static_cast<double>(C[189]);
     return h0 + h1*RARUD + h2*RARUD*RARUD + h3*RARUD*RARUD*RARUD;
 }
 
-inline double CLDRD_d(const double* c, double RAL, double RARUD, double* d) {
-    [[maybe_unused]] const double x = RAL;
-    const double h0 = c[178] + x*(c[179] + x*(c[180] + x*(c[181] + x*(c[182] + x*(c[183] + x*(c[184] + x*(c[185])))))));
+inline double CLDRD_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double RARUD, double* d) {
+    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+    [[maybe_unused]] const double x = static_cast<double>(xl);
+    const double h0 = static_cast<double>(C[178] + xl*(C[179] + xl*(C[180] + xl*(C[181] + xl*(C[182] + xl*(C[183] + xl*(C[184] + xl*(C[185]))))))));
     const double dh0 = c[179] + x*(2.0*c[180] + x*(3.0*c[181] + x*(4.0*c[182] + x*(5.0*c[183] + x*(6.0*c[184] + x*(7.0*c[185]))))));
-    const double h1 = c[187] + x*(c[186]);
+    const double h1 = static_cast<double>(C[187] + xl*(C[186]));
     const double dh1 = c[186];
-    const double h2 = c[188];
-    const double h3 = c[189];
+    const double h2 = static_cast<double>(C[188]);
+    const double h3 = static_cast<double>(C[189]);
     d[0] = dh0 + dh1*RARUD;
     d[1] = h1 + h2*2.0*RARUD + h3*3.0*RARUD*RARUD;
     return h0 + h1*RARUD + h2*RARUD*RARUD + h3*RARUD*RARUD*RARUD;
 }
 
-inline double CLDTD(const double* c, double RAL, double DELESR) {
-    [[maybe_unused]] const double x = RAL;
-    const double h0 = c[190] + x*(c[191] + x*(c[192] + x*(c[193] + x*(c[194] + x*(c[195] + x*(c[196] + x*(c[197] + x*(c[198]))))))));
-    const double h1 = c[204] + x*(x*(c[202] + x*(c[199])));
-    const double h2 = c[205] + x*(c[201] + x*(c[200]));
-    const double h3 = c[206] + x*(c[203]);
-    const double h4 = c[207];
-    const double h5 = c[208];
+inline double CLDTD(const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR) {
+    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+    const double h0 = static_cast<double>(C[190] + xl*(C[191] + xl*(C[192] + xl*(C[193] + xl*(C[194] + xl*(C[195] + xl*(C[196] + xl*(C[197] + xl*(C[198])))))))));
+    const double h1 = static_cast<double>(C[204] + xl*(xl*(C[202] + xl*(C[199]))));
+    const double h2 = static_cast<double>(C[205] + xl*(C[201] + xl*(C[200])));
+    const double h3 = static_cast<double>(C[206] + xl*(C[203]));
+    const double h4 = static_cast<double>(C[207]);
+    const double h5 = static_cast<double>(C[208]);
     return h0 + h1*DELESR + h2*DELESR*DELESR + h3*DELESR*DELESR*DELESR + h4*DELESR*DELESR*DELESR*DELESR + h5*DELESR*DELESR*DELESR*DELESR*DELESR;
 }
 
-inline double CLDTD_d(const double* c, double RAL, double DELESR, double* d) {
-    [[maybe_unused]] const double x = RAL;
-    const double h0 = c[190] + x*(c[191] + x*(c[192] + x*(c[193] + x*(c[194] + x*(c[195] + x*(c[196] + x*(c[197] + x*(c[198]))))))));
+inline double CLDTD_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR, double* d) {
+    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+    [[maybe_unused]] const double x = static_cast<double>(xl);
+    const double h0 = static_cast<double>(C[190] + xl*(C[191] + xl*(C[192] + xl*(C[193] + xl*(C[194] + xl*(C[195] + xl*(C[196] + xl*(C[197] + xl*(C[198])))))))));
     const double dh0 = c[191] + x*(2.0*c[192] + x*(3.0*c[193] + x*(4.0*c[194] + x*(5.0*c[195] + x*(6.0*c[196] + x*(7.0*c[197] + x*(8.0*c[198])))))));
-    const double h1 = c[204] + x*(x*(c[202] + x*(c[199])));
+    const double h1 = static_cast<double>(C[204] + xl*(xl*(C[202] + xl*(C[199]))));
     const double dh1 = x*(2.0*c[202] + x*(3.0*c[199]));
-    const double h2 = c[205] + x*(c[201] + x*(c[200]));
+    const double h2 = static_cast<double>(C[205] + xl*(C[201] + xl*(C[200])));
     const double dh2 = c[201] + x*(2.0*c[200]);
-    const double h3 = c[206] + x*(c[203]);
+    const double h3 = static_cast<double>(C[206] + xl*(C[203]));
     const double dh3 = c[203];
-    const double h4 = c[207];
-    const double h5 = c[208];
+    const double h4 = static_cast<double>(C[207]);
+    const double h5 = static_cast<double>(C[208]);
     d[0] = dh0 + dh1*DELESR + dh2*DELESR*DELESR + dh3*DELESR*DELESR*DELESR;
     d[1] = h1 + h2*2.0*DELESR + h3*3.0*DELESR*DELESR + h4*4.0*DELESR*DELESR*DELESR + h5*5.0*DELESR*DELESR*DELESR*DELESR;
     return h0 + h1*DELESR + h2*DELESR*DELESR + h3*DELESR*DELESR*DELESR + h4*DELESR*DELESR*DELESR*DELESR + h5*DELESR*DELESR*DELESR*DELESR*DELESR;
 }
 
-inline double DCLB(const double* c, double RAL) {
+inline double DCLB(const double* c, [[maybe_unused]] const long double* C, double RAL) {
     if ((RAL < 0.0)) {  // listing: RAL .LT. 0.0
         [[maybe_unused]] const double x = RAL;
         const double h0 = c[209];
@@ -493,7 +511,7 @@ inline double DCLB(const double* c, double RAL) {
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double DCLB_d(const double* c, double RAL, double* d) {
+inline double DCLB_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double* d) {
     if ((RAL < 0.0)) {
         [[maybe_unused]] const double x = RAL;
         const double h0 = c[209];
@@ -517,65 +535,69 @@ inline double DCLB_d(const double* c, double RAL, double* d) {
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CMM1(const double* c, double RAL, double DELESR) {
-    [[maybe_unused]] const double x = RAL;
-    const double h0 = c[214] + x*(c[215] + x*(c[216] + x*(c[217] + x*(c[218] + x*(c[219] + x*(c[220] + x*(c[221])))))));
-    const double h1 = c[223] + x*(c[222]);
-    const double h2 = c[224];
-    const double h3 = c[225];
+inline double CMM1(const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR) {
+    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+    const double h0 = static_cast<double>(C[214] + xl*(C[215] + xl*(C[216] + xl*(C[217] + xl*(C[218] + xl*(C[219] + xl*(C[220] + xl*(C[221]))))))));
+    const double h1 = static_cast<double>(C[223] + xl*(C[222]));
+    const double h2 = static_cast<double>(C[224]);
+    const double h3 = static_cast<double>(C[225]);
     return h0 + h1*DELESR + h2*DELESR*DELESR + h3*DELESR*DELESR*DELESR;
 }
 
-inline double CMM1_d(const double* c, double RAL, double DELESR, double* d) {
-    [[maybe_unused]] const double x = RAL;
-    const double h0 = c[214] + x*(c[215] + x*(c[216] + x*(c[217] + x*(c[218] + x*(c[219] + x*(c[220] + x*(c[221])))))));
+inline double CMM1_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR, double* d) {
+    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+    [[maybe_unused]] const double x = static_cast<double>(xl);
+    const double h0 = static_cast<double>(C[214] + xl*(C[215] + xl*(C[216] + xl*(C[217] + xl*(C[218] + xl*(C[219] + xl*(C[220] + xl*(C[221]))))))));
     const double dh0 = c[215] + x*(2.0*c[216] + x*(3.0*c[217] + x*(4.0*c[218] + x*(5.0*c[219] + x*(6.0*c[220] + x*(7.0*c[221]))))));
-    const double h1 = c[223] + x*(c[222]);
+    const double h1 = static_cast<double>(C[223] + xl*(C[222]));
     const double dh1 = c[222];
-    const double h2 = c[224];
-    const double h3 = c[225];
+    const double h2 = static_cast<double>(C[224]);
+    const double h3 = static_cast<double>(C[225]);
     d[0] = dh0 + dh1*DELESR;
     d[1] = h1 + h2*2.0*DELESR + h3*3.0*DELESR*DELESR;
     return h0 + h1*DELESR + h2*DELESR*DELESR + h3*DELESR*DELESR*DELESR;
 }
 
-inline double CMMQ_OLD(const double* c, double RAL) {
+inline double CMMQ_OLD(const double* c, [[maybe_unused]] const long double* C, double RAL) {
     if ((RAL < 0.25307)) {  // listing: RAL .LE. 0.25307
-        [[maybe_unused]] const double x = RAL;
-        const double h0 = c[226] + x*(c[227] + x*(c[228] + x*(c[229] + x*(c[230] + x*(c[231] + x*(c[232] + x*(c[233] + x*(c[234] + x*(c[235])))))))));
+        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+        const double h0 = static_cast<double>(C[226] + xl*(C[227] + xl*(C[228] + xl*(C[229] + xl*(C[230] + xl*(C[231] + xl*(C[232] + xl*(C[233] + xl*(C[234] + xl*(C[235]))))))))));
         return h0;
     }
     if ((RAL >= 0.25307) && (RAL <= 0.29671)) {  // listing: (RAL .GT. 0.25307) .AND. (RAL .LT. 0.29671)
-        [[maybe_unused]] const double x = RAL - (0.2530699968);
-        const double h0 = c[236] + x*(c[237] + x*(c[238] + x*(c[239])));
+        [[maybe_unused]] const long double xl = static_cast<long double>(RAL) - 0.2530699968L;
+        const double h0 = static_cast<double>(C[236] + xl*(C[237] + xl*(C[238] + xl*(C[239]))));
         return h0;
     }
     if ((RAL > 0.29671)) {  // listing: RAL .GE. .29671
-        [[maybe_unused]] const double x = RAL;
-        const double h0 = c[240] + x*(c[241] + x*(c[242] + x*(c[243] + x*(c[244] + x*(c[245] + x*(c[246]))))));
+        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+        const double h0 = static_cast<double>(C[240] + xl*(C[241] + xl*(C[242] + xl*(C[243] + xl*(C[244] + xl*(C[245] + xl*(C[246])))))));
         return h0;
     }
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CMMQ_OLD_d(const double* c, double RAL, double* d) {
+inline double CMMQ_OLD_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double* d) {
     if ((RAL < 0.25307)) {
-        [[maybe_unused]] const double x = RAL;
-        const double h0 = c[226] + x*(c[227] + x*(c[228] + x*(c[229] + x*(c[230] + x*(c[231] + x*(c[232] + x*(c[233] + x*(c[234] + x*(c[235])))))))));
+        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+        [[maybe_unused]] const double x = static_cast<double>(xl);
+        const double h0 = static_cast<double>(C[226] + xl*(C[227] + xl*(C[228] + xl*(C[229] + xl*(C[230] + xl*(C[231] + xl*(C[232] + xl*(C[233] + xl*(C[234] + xl*(C[235]))))))))));
         const double dh0 = c[227] + x*(2.0*c[228] + x*(3.0*c[229] + x*(4.0*c[230] + x*(5.0*c[231] + x*(6.0*c[232] + x*(7.0*c[233] + x*(8.0*c[234] + x*(9.0*c[235]))))))));
         d[0] = dh0;
         return h0;
     }
     if ((RAL >= 0.25307) && (RAL <= 0.29671)) {
-        [[maybe_unused]] const double x = RAL - (0.2530699968);
-        const double h0 = c[236] + x*(c[237] + x*(c[238] + x*(c[239])));
+        [[maybe_unused]] const long double xl = static_cast<long double>(RAL) - 0.2530699968L;
+        [[maybe_unused]] const double x = static_cast<double>(xl);
+        const double h0 = static_cast<double>(C[236] + xl*(C[237] + xl*(C[238] + xl*(C[239]))));
         const double dh0 = c[237] + x*(2.0*c[238] + x*(3.0*c[239]));
         d[0] = dh0;
         return h0;
     }
     if ((RAL > 0.29671)) {
-        [[maybe_unused]] const double x = RAL;
-        const double h0 = c[240] + x*(c[241] + x*(c[242] + x*(c[243] + x*(c[244] + x*(c[245] + x*(c[246]))))));
+        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+        [[maybe_unused]] const double x = static_cast<double>(xl);
+        const double h0 = static_cast<double>(C[240] + xl*(C[241] + xl*(C[242] + xl*(C[243] + xl*(C[244] + xl*(C[245] + xl*(C[246])))))));
         const double dh0 = c[241] + x*(2.0*c[242] + x*(3.0*c[243] + x*(4.0*c[244] + x*(5.0*c[245] + x*(6.0*c[246])))));
         d[0] = dh0;
         return h0;
@@ -584,73 +606,75 @@ inline double CMMQ_OLD_d(const double* c, double RAL, double* d) {
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CMN1(const double* c, double RAL, double RABET, double DELESR) {
-    [[maybe_unused]] const double x = RAL;
-    const double h0 = c[247] + x*(c[248] + x*(c[249] + x*(c[250] + x*(c[251] + x*(c[252] + x*(c[253] + x*(c[254] + x*(c[255] + x*(c[256])))))))));
-    const double h1 = c[268] + x*(c[266]);
-    const double h2 = x*(x*((c[261] + c[262])));
-    const double h3 = c[263] + x*(c[257]);
-    const double h4 = c[267] + x*(c[258] + x*(c[260]));
-    const double h5 = c[264] + x*(x*(c[259]));
-    const double h6 = c[265];
+inline double CMN1(const double* c, [[maybe_unused]] const long double* C, double RAL, double RABET, double DELESR) {
+    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+    const double h0 = static_cast<double>(C[247] + xl*(C[248] + xl*(C[249] + xl*(C[250] + xl*(C[251] + xl*(C[252] + xl*(C[253] + xl*(C[254] + xl*(C[255] + xl*(C[256]))))))))));
+    const double h1 = static_cast<double>(C[268] + xl*(C[266]));
+    const double h2 = static_cast<double>(xl*(xl*((C[261] + C[262]))));
+    const double h3 = static_cast<double>(C[263] + xl*(C[257]));
+    const double h4 = static_cast<double>(C[267] + xl*(C[258] + xl*(C[260])));
+    const double h5 = static_cast<double>(C[264] + xl*(xl*(C[259])));
+    const double h6 = static_cast<double>(C[265]);
     return h0 + h1*DELESR + h2*DELESR*DELESR + h3*RABET + h4*RABET*DELESR + h5*RABET*RABET + h6*RABET*RABET*RABET;
 }
 
-inline double CMN1_d(const double* c, double RAL, double RABET, double DELESR, double* d) {
-    [[maybe_unused]] const double x = RAL;
-    const double h0 = c[247] + x*(c[248] + x*(c[249] + x*(c[250] + x*(c[251] + x*(c[252] + x*(c[253] + x*(c[254] + x*(c[255] + x*(c[256])))))))));
+inline double CMN1_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double RABET, double DELESR, double* d) {
+    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+    [[maybe_unused]] const double x = static_cast<double>(xl);
+    const double h0 = static_cast<double>(C[247] + xl*(C[248] + xl*(C[249] + xl*(C[250] + xl*(C[251] + xl*(C[252] + xl*(C[253] + xl*(C[254] + xl*(C[255] + xl*(C[256]))))))))));
     const double dh0 = c[248] + x*(2.0*c[249] + x*(3.0*c[250] + x*(4.0*c[251] + x*(5.0*c[252] + x*(6.0*c[253] + x*(7.0*c[254] + x*(8.0*c[255] + x*(9.0*c[256]))))))));
-    const double h1 = c[268] + x*(c[266]);
+    const double h1 = static_cast<double>(C[268] + xl*(C[266]));
     const double dh1 = c[266];
-    const double h2 = x*(x*((c[261] + c[262])));
+    const double h2 = static_cast<double>(xl*(xl*((C[261] + C[262]))));
     const double dh2 = x*(2.0*(c[261] + c[262]));
-    const double h3 = c[263] + x*(c[257]);
+    const double h3 = static_cast<double>(C[263] + xl*(C[257]));
     const double dh3 = c[257];
-    const double h4 = c[267] + x*(c[258] + x*(c[260]));
+    const double h4 = static_cast<double>(C[267] + xl*(C[258] + xl*(C[260])));
     const double dh4 = c[258] + x*(2.0*c[260]);
-    const double h5 = c[264] + x*(x*(c[259]));
+    const double h5 = static_cast<double>(C[264] + xl*(xl*(C[259])));
     const double dh5 = x*(2.0*c[259]);
-    const double h6 = c[265];
+    const double h6 = static_cast<double>(C[265]);
     d[0] = dh0 + dh1*DELESR + dh2*DELESR*DELESR + dh3*RABET + dh4*RABET*DELESR + dh5*RABET*RABET;
     d[1] = h3 + h4*DELESR + h5*2.0*RABET + h6*3.0*RABET*RABET;
     d[2] = h1 + h2*2.0*DELESR + h4*RABET;
     return h0 + h1*DELESR + h2*DELESR*DELESR + h3*RABET + h4*RABET*DELESR + h5*RABET*RABET + h6*RABET*RABET*RABET;
 }
 
-inline double CNDRD(const double* c, double RAL, double RBETA, double RARUD, double DELESR) {
-    [[maybe_unused]] const double x = RAL;
-    const double h0 = c[269] + x*(c[270] + x*(c[271] + x*(c[272] + x*(c[273] + x*(c[274] + x*(c[275] + x*(c[276] + x*(c[277]))))))));
-    const double h1 = x*(c[278]);
-    const double h2 = c[289] + x*(c[285]);
-    const double h3 = c[284];
-    const double h4 = c[290];
-    const double h5 = c[291];
-    const double h6 = (c[280] + c[286]) + x*(c[281]);
-    const double h7 = c[282] + x*(c[279]);
-    const double h8 = c[283];
-    const double h9 = c[287];
-    const double h10 = c[288];
+inline double CNDRD(const double* c, [[maybe_unused]] const long double* C, double RAL, double RBETA, double RARUD, double DELESR) {
+    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+    const double h0 = static_cast<double>(C[269] + xl*(C[270] + xl*(C[271] + xl*(C[272] + xl*(C[273] + xl*(C[274] + xl*(C[275] + xl*(C[276] + xl*(C[277])))))))));
+    const double h1 = static_cast<double>(xl*(C[278]));
+    const double h2 = static_cast<double>(C[289] + xl*(C[285]));
+    const double h3 = static_cast<double>(C[284]);
+    const double h4 = static_cast<double>(C[290]);
+    const double h5 = static_cast<double>(C[291]);
+    const double h6 = static_cast<double>((C[280] + C[286]) + xl*(C[281]));
+    const double h7 = static_cast<double>(C[282] + xl*(C[279]));
+    const double h8 = static_cast<double>(C[283]);
+    const double h9 = static_cast<double>(C[287]);
+    const double h10 = static_cast<double>(C[288]);
     return h0 + h1*DELESR + h2*RARUD + h3*RARUD*DELESR + h4*RARUD*RARUD + h5*RARUD*RARUD*RARUD + h6*RBETA + h7*RBETA*DELESR + h8*RBETA*RARUD + h9*RBETA*RBETA + h10*RBETA*RBETA*RBETA;
 }
 
-inline double CNDRD_d(const double* c, double RAL, double RBETA, double RARUD, double DELESR, double* d) {
-    [[maybe_unused]] const double x = RAL;
-    const double h0 = c[269] + x*(c[270] + x*(c[271] + x*(c[272] + x*(c[273] + x*(c[274] + x*(c[275] + x*(c[276] + x*(c[277]))))))));
+inline double CNDRD_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double RBETA, double RARUD, double DELESR, double* d) {
+    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+    [[maybe_unused]] const double x = static_cast<double>(xl);
+    const double h0 = static_cast<double>(C[269] + xl*(C[270] + xl*(C[271] + xl*(C[272] + xl*(C[273] + xl*(C[274] + xl*(C[275] + xl*(C[276] + xl*(C[277])))))))));
     const double dh0 = c[270] + x*(2.0*c[271] + x*(3.0*c[272] + x*(4.0*c[273] + x*(5.0*c[274] + x*(6.0*c[275] + x*(7.0*c[276] + x*(8.0*c[277])))))));
-    const double h1 = x*(c[278]);
+    const double h1 = static_cast<double>(xl*(C[278]));
     const double dh1 = c[278];
-    const double h2 = c[289] + x*(c[285]);
+    const double h2 = static_cast<double>(C[289] + xl*(C[285]));
     const double dh2 = c[285];
-    const double h3 = c[284];
-    const double h4 = c[290];
-    const double h5 = c[291];
-    const double h6 = (c[280] + c[286]) + x*(c[281]);
+    const double h3 = static_cast<double>(C[284]);
+    const double h4 = static_cast<double>(C[290]);
+    const double h5 = static_cast<double>(C[291]);
+    const double h6 = static_cast<double>((C[280] + C[286]) + xl*(C[281]));
     const double dh6 = c[281];
-    const double h7 = c[282] + x*(c[279]);
+    const double h7 = static_cast<double>(C[282] + xl*(C[279]));
     const double dh7 = c[279];
-    const double h8 = c[283];
-    const double h9 = c[287];
-    const double h10 = c[288];
+    const double h8 = static_cast<double>(C[283]);
+    const double h9 = static_cast<double>(C[287]);
+    const double h10 = static_cast<double>(C[288]);
     d[0] = dh0 + dh1*DELESR + dh2*RARUD + dh6*RBETA + dh7*RBETA*DELESR;
     d[1] = h6 + h7*DELESR + h8*RARUD + h9*2.0*RBETA + h10*3.0*RBETA*RBETA;
     d[2] = h2 + h3*DELESR + h4*2.0*RARUD + h5*3.0*RARUD*RARUD + h8*RBETA;
@@ -658,7 +682,7 @@ inline double CNDRD_d(const double* c, double RAL, double RBETA, double RARUD, d
     return h0 + h1*DELESR + h2*RARUD + h3*RARUD*DELESR + h4*RARUD*RARUD + h5*RARUD*RARUD*RARUD + h6*RBETA + h7*RBETA*DELESR + h8*RBETA*RARUD + h9*RBETA*RBETA + h10*RBETA*RBETA*RBETA;
 }
 
-inline double CNDAD(const double* c, double RAL, double DAILA) {
+inline double CNDAD(const double* c, [[maybe_unused]] const long double* C, double RAL, double DAILA) {
     [[maybe_unused]] const double x = RAL;
     const double h0 = c[292] + x*(c[293] + x*(c[294] + x*(c[295] + x*(c[296] + x*(c[297] + x*(c[298]))))));
     const double h1 = x*(c[299]);
@@ -666,7 +690,7 @@ inline double CNDAD(const double* c, double RAL, double DAILA) {
     return h0 + h1*DAILA + h2*DAILA*DAILA*DAILA;
 }
 
-inline double CNDAD_d(const double* c, double RAL, double DAILA, double* d) {
+inline double CNDAD_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double DAILA, double* d) {
     [[maybe_unused]] const double x = RAL;
     const double h0 = c[292] + x*(c[293] + x*(c[294] + x*(c[295] + x*(c[296] + x*(c[297] + x*(c[298]))))));
     const double dh0 = c[293] + x*(2.0*c[294] + x*(3.0*c[295] + x*(4.0*c[296] + x*(5.0*c[297] + x*(6.0*c[298])))));
@@ -678,10 +702,10 @@ inline double CNDAD_d(const double* c, double RAL, double DAILA, double* d) {
     return h0 + h1*DAILA + h2*DAILA*DAILA*DAILA;
 }
 
-inline double CMNP(const double* c, double RAL) {
+inline double CMNP(const double* c, [[maybe_unused]] const long double* C, double RAL) {
     if ((RAL <= 0.55851)) {  // listing: RAL .LT. 0.55851
-        [[maybe_unused]] const double x = RAL;
-        const double h0 = c[301] + x*(c[302] + x*(c[303] + x*(c[304] + x*(c[305] + x*(c[306] + x*(c[307] + x*(c[308] + x*(c[309] + x*(c[310])))))))));
+        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+        const double h0 = static_cast<double>(C[301] + xl*(C[302] + xl*(C[303] + xl*(C[304] + xl*(C[305] + xl*(C[306] + xl*(C[307] + xl*(C[308] + xl*(C[309] + xl*(C[310]))))))))));
         return h0;
     }
     if ((RAL > 0.55851) && (RAL < 0.61087)) {  // listing: (RAL .GE. 0.55851) .AND. (RAL .LE. 0.61087)
@@ -690,17 +714,18 @@ inline double CMNP(const double* c, double RAL) {
         return h0;
     }
     if ((RAL >= 0.61087)) {  // listing: RAL .GT. 0.61087
-        [[maybe_unused]] const double x = RAL;
-        const double h0 = c[315] + x*(c[316] + x*(c[317] + x*(c[318] + x*(c[319] + x*(c[320] + x*(x*(c[321] + x*(x*(c[322])))))))));
+        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+        const double h0 = static_cast<double>(C[315] + xl*(C[316] + xl*(C[317] + xl*(C[318] + xl*(C[319] + xl*(C[320] + xl*(xl*(C[321] + xl*(xl*(C[322]))))))))));
         return h0;
     }
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CMNP_d(const double* c, double RAL, double* d) {
+inline double CMNP_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double* d) {
     if ((RAL <= 0.55851)) {
-        [[maybe_unused]] const double x = RAL;
-        const double h0 = c[301] + x*(c[302] + x*(c[303] + x*(c[304] + x*(c[305] + x*(c[306] + x*(c[307] + x*(c[308] + x*(c[309] + x*(c[310])))))))));
+        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+        [[maybe_unused]] const double x = static_cast<double>(xl);
+        const double h0 = static_cast<double>(C[301] + xl*(C[302] + xl*(C[303] + xl*(C[304] + xl*(C[305] + xl*(C[306] + xl*(C[307] + xl*(C[308] + xl*(C[309] + xl*(C[310]))))))))));
         const double dh0 = c[302] + x*(2.0*c[303] + x*(3.0*c[304] + x*(4.0*c[305] + x*(5.0*c[306] + x*(6.0*c[307] + x*(7.0*c[308] + x*(8.0*c[309] + x*(9.0*c[310]))))))));
         d[0] = dh0;
         return h0;
@@ -713,8 +738,9 @@ inline double CMNP_d(const double* c, double RAL, double* d) {
         return h0;
     }
     if ((RAL >= 0.61087)) {
-        [[maybe_unused]] const double x = RAL;
-        const double h0 = c[315] + x*(c[316] + x*(c[317] + x*(c[318] + x*(c[319] + x*(c[320] + x*(x*(c[321] + x*(x*(c[322])))))))));
+        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+        [[maybe_unused]] const double x = static_cast<double>(xl);
+        const double h0 = static_cast<double>(C[315] + xl*(C[316] + xl*(C[317] + xl*(C[318] + xl*(C[319] + xl*(C[320] + xl*(xl*(C[321] + xl*(xl*(C[322]))))))))));
         const double dh0 = c[316] + x*(2.0*c[317] + x*(3.0*c[318] + x*(4.0*c[319] + x*(5.0*c[320] + x*(x*(7.0*c[321] + x*(x*(9.0*c[322]))))))));
         d[0] = dh0;
         return h0;
@@ -723,7 +749,7 @@ inline double CMNP_d(const double* c, double RAL, double* d) {
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CMNR(const double* c, double RAL) {
+inline double CMNR(const double* c, [[maybe_unused]] const long double* C, double RAL) {
     if ((RAL <= -0.069813)) {  // listing: RAL .LE. -0.069813
         [[maybe_unused]] const double x = RAL;
         const double h0 = c[323];
@@ -735,8 +761,8 @@ inline double CMNR(const double* c, double RAL) {
         return h0;
     }
     if ((RAL >= 0.0) && (RAL <= 0.78539801)) {  // listing: (RAL .GE. 0.0) .AND. (RAL .LE. 0.78539801)
-        [[maybe_unused]] const double x = RAL;
-        const double h0 = c[327] + x*(c[328] + x*(c[329] + x*(c[330] + x*(c[331] + x*(c[332] + x*(c[333] + x*(c[334])))))));
+        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+        const double h0 = static_cast<double>(C[327] + xl*(C[328] + xl*(C[329] + xl*(C[330] + xl*(C[331] + xl*(C[332] + xl*(C[333] + xl*(C[334]))))))));
         return h0;
     }
     if ((RAL > 0.78539801) && (RAL <= 0.95993102)) {  // listing: (RAL .GT. 0.78539801) .AND. (RAL .LT. 0.95993102)
@@ -752,7 +778,7 @@ inline double CMNR(const double* c, double RAL) {
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CMNR_d(const double* c, double RAL, double* d) {
+inline double CMNR_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double* d) {
     if ((RAL <= -0.069813)) {
         [[maybe_unused]] const double x = RAL;
         const double h0 = c[323];
@@ -767,8 +793,9 @@ inline double CMNR_d(const double* c, double RAL, double* d) {
         return h0;
     }
     if ((RAL >= 0.0) && (RAL <= 0.78539801)) {
-        [[maybe_unused]] const double x = RAL;
-        const double h0 = c[327] + x*(c[328] + x*(c[329] + x*(c[330] + x*(c[331] + x*(c[332] + x*(c[333] + x*(c[334])))))));
+        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+        [[maybe_unused]] const double x = static_cast<double>(xl);
+        const double h0 = static_cast<double>(C[327] + xl*(C[328] + xl*(C[329] + xl*(C[330] + xl*(C[331] + xl*(C[332] + xl*(C[333] + xl*(C[334]))))))));
         const double dh0 = c[328] + x*(2.0*c[329] + x*(3.0*c[330] + x*(4.0*c[331] + x*(5.0*c[332] + x*(6.0*c[333] + x*(7.0*c[334]))))));
         d[0] = dh0;
         return h0;
@@ -790,35 +817,36 @@ inline double CMNR_d(const double* c, double RAL, double* d) {
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CNDTD(const double* c, double RAL, double DELESR) {
-    [[maybe_unused]] const double x = RAL;
-    const double h0 = c[340] + x*(c[341] + x*(c[342] + x*(c[343] + x*(c[344] + x*(c[345] + x*(c[346]))))));
-    const double h1 = c[348] + x*(c[347]);
-    const double h2 = c[349];
+inline double CNDTD(const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR) {
+    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+    const double h0 = static_cast<double>(C[340] + xl*(C[341] + xl*(C[342] + xl*(C[343] + xl*(C[344] + xl*(C[345] + xl*(C[346])))))));
+    const double h1 = static_cast<double>(C[348] + xl*(C[347]));
+    const double h2 = static_cast<double>(C[349]);
     return h0 + h1*DELESR + h2*DELESR*DELESR;
 }
 
-inline double CNDTD_d(const double* c, double RAL, double DELESR, double* d) {
-    [[maybe_unused]] const double x = RAL;
-    const double h0 = c[340] + x*(c[341] + x*(c[342] + x*(c[343] + x*(c[344] + x*(c[345] + x*(c[346]))))));
+inline double CNDTD_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR, double* d) {
+    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
+    [[maybe_unused]] const double x = static_cast<double>(xl);
+    const double h0 = static_cast<double>(C[340] + xl*(C[341] + xl*(C[342] + xl*(C[343] + xl*(C[344] + xl*(C[345] + xl*(C[346])))))));
     const double dh0 = c[341] + x*(2.0*c[342] + x*(3.0*c[343] + x*(4.0*c[344] + x*(5.0*c[345] + x*(6.0*c[346])))));
-    const double h1 = c[348] + x*(c[347]);
+    const double h1 = static_cast<double>(C[348] + xl*(C[347]));
     const double dh1 = c[347];
-    const double h2 = c[349];
+    const double h2 = static_cast<double>(C[349]);
     d[0] = dh0 + dh1*DELESR;
     d[1] = h1 + h2*2.0*DELESR;
     return h0 + h1*DELESR + h2*DELESR*DELESR;
 }
 
-inline double EPA02S(const double* c, double BETA) {
+inline double EPA02S(const double* c, [[maybe_unused]] const long double* C, double BETA) {
     if ((BETA < -1.0)) {  // listing: BETA .LT. -1.0
         [[maybe_unused]] const double x = BETA;
         const double h0 = c[350];
         return h0;
     }
     if ((BETA >= -1.0) && (BETA <= 1.0)) {  // listing: (BETA .GE. -1.0) .AND. (BETA .LE. 1.0)
-        [[maybe_unused]] const double x = BETA - (-1.0);
-        const double h0 = c[351] + x*(x*(c[352] + x*(c[353])));
+        [[maybe_unused]] const long double xl = static_cast<long double>(BETA) - (-1.0L);
+        const double h0 = static_cast<double>(C[351] + xl*(xl*(C[352] + xl*(C[353]))));
         return h0;
     }
     if ((BETA > 1.0)) {  // listing: BETA .GT. 1.0
@@ -829,7 +857,7 @@ inline double EPA02S(const double* c, double BETA) {
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double EPA02S_d(const double* c, double BETA, double* d) {
+inline double EPA02S_d(const double* c, [[maybe_unused]] const long double* C, double BETA, double* d) {
     if ((BETA < -1.0)) {
         [[maybe_unused]] const double x = BETA;
         const double h0 = c[350];
@@ -837,8 +865,9 @@ inline double EPA02S_d(const double* c, double BETA, double* d) {
         return h0;
     }
     if ((BETA >= -1.0) && (BETA <= 1.0)) {
-        [[maybe_unused]] const double x = BETA - (-1.0);
-        const double h0 = c[351] + x*(x*(c[352] + x*(c[353])));
+        [[maybe_unused]] const long double xl = static_cast<long double>(BETA) - (-1.0L);
+        [[maybe_unused]] const double x = static_cast<double>(xl);
+        const double h0 = static_cast<double>(C[351] + xl*(xl*(C[352] + xl*(C[353]))));
         const double dh0 = x*(2.0*c[352] + x*(3.0*c[353]));
         d[0] = dh0;
         return h0;
@@ -853,15 +882,15 @@ inline double EPA02S_d(const double* c, double BETA, double* d) {
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double EPA02L(const double* c, double BETA) {
+inline double EPA02L(const double* c, [[maybe_unused]] const long double* C, double BETA) {
     if ((BETA < -5.0)) {  // listing: BETA .LT. -5.0
         [[maybe_unused]] const double x = BETA;
         const double h0 = c[355];
         return h0;
     }
     if ((BETA >= -5.0) && (BETA <= 5.0)) {  // listing: (BETA .GE. -5.0) .AND. (BETA .LE. 5.0)
-        [[maybe_unused]] const double x = BETA - (-5.0);
-        const double h0 = c[356] + x*(x*(c[357] + x*(c[358])));
+        [[maybe_unused]] const long double xl = static_cast<long double>(BETA) - (-5.0L);
+        const double h0 = static_cast<double>(C[356] + xl*(xl*(C[357] + xl*(C[358]))));
         return h0;
     }
     if ((BETA > 5.0)) {  // listing: BETA .GT. 5.0
@@ -872,7 +901,7 @@ inline double EPA02L(const double* c, double BETA) {
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double EPA02L_d(const double* c, double BETA, double* d) {
+inline double EPA02L_d(const double* c, [[maybe_unused]] const long double* C, double BETA, double* d) {
     if ((BETA < -5.0)) {
         [[maybe_unused]] const double x = BETA;
         const double h0 = c[355];
@@ -880,8 +909,9 @@ inline double EPA02L_d(const double* c, double BETA, double* d) {
         return h0;
     }
     if ((BETA >= -5.0) && (BETA <= 5.0)) {
-        [[maybe_unused]] const double x = BETA - (-5.0);
-        const double h0 = c[356] + x*(x*(c[357] + x*(c[358])));
+        [[maybe_unused]] const long double xl = static_cast<long double>(BETA) - (-5.0L);
+        [[maybe_unused]] const double x = static_cast<double>(xl);
+        const double h0 = static_cast<double>(C[356] + xl*(xl*(C[357] + xl*(C[358]))));
         const double dh0 = x*(2.0*c[357] + x*(3.0*c[358]));
         d[0] = dh0;
         return h0;

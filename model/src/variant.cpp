@@ -1,5 +1,6 @@
 #include "f15/model/variant.hpp"
 
+#include <cstdlib>
 #include <stdexcept>
 
 namespace f15::model {
@@ -20,6 +21,7 @@ void ModelVariant::use_candidate(std::string_view ambiguity, std::string_view so
     for (const auto& cand : generated::kLiteralCandidates) {
         if (ambiguity == cand.ambiguity && source == cand.source) {
             slots[cand.slot] = cand.value;
+            slots_long[cand.slot] = std::strtold(cand.text, nullptr);
             text += (text.empty() ? "" : ", ") + std::string(cand.text);
             found = true;
         }

@@ -20,6 +20,8 @@ struct SlotInfo {
 extern const std::array<SlotInfo, kSlotCount> kSlotInfo;
 // The chosen (printed) values, in slot order.
 extern const std::array<double, kSlotCount> kDefaultSlots;
+// The same literals as long double, for the pieces evaluated in extended precision.
+extern const std::array<long double, kSlotCount> kDefaultSlotsLong;
 
 // A numeric rejected candidate of the spec's ambiguity table, and the slot it replaces
 // (an ambiguity that covers several literals has one row per literal).

@@ -32,6 +32,8 @@ struct ModelVariant {
     PitchDampingFit cmq = PitchDampingFit::mcdonnell_new;
     ThrustInput thrust = ThrustInput::per_engine;
     std::array<double, generated::kSlotCount> slots = generated::kDefaultSlots;
+    // The same literals in long double (from their decimal text), for ill-conditioned pieces.
+    std::array<long double, generated::kSlotCount> slots_long = generated::kDefaultSlotsLong;
     BumpParams cyrb, cnrb;
     std::vector<AppliedOverride> overrides;
 
