@@ -3,3 +3,5 @@
 add_library(f15_spec_eval STATIC spec_eval/spec_eval.cpp)
 target_include_directories(f15_spec_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/spec_eval/include)
 target_link_libraries(f15_spec_eval PUBLIC f15_model Boost::headers nlohmann_json::nlohmann_json)
+
+add_subdirectory(engine)

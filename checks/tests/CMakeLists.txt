@@ -29,3 +29,7 @@ target_include_directories(f15_crosscheck_tests PRIVATE ${CMAKE_SOURCE_DIR}/mode
 f15_add_checks(f15_cli_tests cli cli_eval.cpp)
 target_compile_definitions(f15_cli_tests PRIVATE F15CHECK_EXE="$<TARGET_FILE:f15check>")
 add_dependencies(f15_cli_tests f15check)
+
+# The model-agnostic continuation engine on problems with known answers.
+set(F15_CHECK_LIBS f15_engine)
+f15_add_checks(f15_engine_tests engine engine_continuation.cpp)

@@ -1,0 +1,72 @@
+#pragma once
+// Pseudo-arclength continuation of equilibria f(u, lambda) = 0 with stability and special points
+// (AUTO's labels: LP fold, BP branch point, HB Hopf, EP end point; NS-fit for a change of
+// stability across a curve-fit breakpoint, where the Jacobian jumps).
+#include <string>
+#include <vector>
+
+#include "f15/engine/problem.hpp"
+#include "f15/engine/stability.hpp"
+
+namespace f15::engine {
+
+struct ContinuationSettings {
+    double lambda_min = -1e300, lambda_max = 1e300;  // stop at these parameter bounds
+    int direction = +1;          // sign of d(lambda)/ds at the start
+    double ds = 0.05;            // initial arclength step
+    double ds_min = 1e-7;        // below this after halvings the run stops and says so
+    double ds_max = 1.0;
+    double ds_grow = 1.3;        // growth after a corrector that converged fast
+    int fast_iterations = 3;     // "fast" means at most this many Newton iterations
+    int max_points = 2000;       // point budget
+    int newton_max_iterations = 10;
+    double newton_tolerance = 1e-10;    // on the correction, relative to 1 + |x|
+    double residual_tolerance = 1e-9;   // on |f|_inf at a converged point
+    double locate_tolerance = 1e-10;    // special points to this in lambda (issue: <= 1e-9)
+    int max_refinement_depth = 8;       // bisections of a step to separate coincident events
+};
+
+enum class PointType { LP, BP, HB, NS_fit, EP };
+const char* to_string(PointType t);
+
+struct BranchPoint {
+    Vector u;
+    double lambda = 0.0;
+    Vector tangent;     // (du, dlambda), unit length
+    double arclength = 0.0;
+    Stability stability;
+};
+
+struct SpecialPoint {
+    PointType type;
+    Vector u;
+    double lambda = 0.0;
+    Eigenvalues eigenvalues;
+    int after_point = 0;         // index of the branch point it follows
+    double frequency = 0.0;      // HB: imaginary part of the critical pair (rad/time)
+    double lyapunov1 = 0.0;      // HB: first Lyapunov coefficient (< 0 supercritical)
+    int unstable_before = 0, unstable_after = 0;
+    Vector switch_direction;     // BP: direction of the other branch (empty otherwise)
+    std::string note;            // e.g. why the run ended (EP), which breakpoint (NS-fit)
+};
+
+struct Branch {
+    std::vector<BranchPoint> points;
+    std::vector<SpecialPoint> special;
+    std::string stop_reason;
+    bool failed = false;  // stopped by a failure (corrector, step size), not by a bound or budget
+};
+
+// Newton on f(u, lambda) = 0 at fixed lambda from a guess. Throws ConvergenceError.
+Vector solve_equilibrium(const Problem& p, Vector u, double lambda, const ContinuationSettings& s = {});
+
+// Continue from an equilibrium (u0 is first corrected at fixed lambda0). With initial_tangent the
+// branch starts along it (branch switching); otherwise along +/- d(lambda).
+Branch continue_branch(const Problem& p, const Vector& u0, double lambda0, const ContinuationSettings& s,
+                       const Vector* initial_tangent = nullptr);
+
+struct ConvergenceError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+}  // namespace f15::engine

@@ -1,0 +1,420 @@
+// Pseudo-arclength continuation. The loop: predict along the tangent, correct with Newton on the
+// bordered system, accept or halve the step; between every two accepted points, look for sign
+// changes of the test functions and locate each special point by regula falsi along the step.
+#include "f15/engine/continuation.hpp"
+
+#include <Eigen/Dense>
+#include <Eigen/SVD>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <sstream>
+
+#include "f15/engine/hopf.hpp"
+
+namespace f15::engine {
+
+const char* to_string(PointType t) {
+    switch (t) {
+        case PointType::LP: return "LP";
+        case PointType::BP: return "BP";
+        case PointType::HB: return "HB";
+        case PointType::NS_fit: return "NS-fit";
+        case PointType::EP: return "EP";
+    }
+    return "?";
+}
+
+namespace {
+
+// Everything known at one point on the branch.
+struct Eval {
+    Vector x;  // (u, lambda)
+    Vector t;  // unit tangent
+    double det = 0.0;  // det [fu fl; t^T]: changes sign at a branch point, not at a fold
+    Stability stab;
+    std::uint64_t piece = 0;
+};
+
+class Continuer {
+public:
+    Continuer(const Problem& p, const ContinuationSettings& s) : p_(p), s_(s), n_(p.dimension()) {}
+
+    Branch run(const Vector& u0, double lambda0, const Vector* initial_tangent);
+
+private:
+    const Problem& p_;
+    const ContinuationSettings& s_;
+    const int n_;
+    Branch branch_;
+
+    Vector u_of(const Vector& x) const { return x.head(n_); }
+    double lambda_of(const Vector& x) const { return x[n_]; }
+
+    Matrix bordered(const Vector& x, const Vector& row, Vector* f_out = nullptr) const {
+        Vector f, fl;
+        Matrix fu;
+        p_.jacobians(u_of(x), lambda_of(x), f, fu, fl);
+        Matrix A(n_ + 1, n_ + 1);
+        A.topLeftCorner(n_, n_) = fu;
+        A.topRightCorner(n_, 1) = fl;
+        A.row(n_) = row.transpose();
+        if (f_out) *f_out = f;
+        return A;
+    }
+
+    // Newton on [f; t.(x - x_pred)] = 0. Returns the iteration count, or nullopt on failure.
+    std::optional<int> correct(Vector& x, const Vector& x_pred, const Vector& t) const {
+        x = x_pred;
+        for (int k = 1; k <= s_.newton_max_iterations; ++k) {
+            Vector f;
+            const Matrix A = bordered(x, t, &f);
+            Vector r(n_ + 1);
+            r.head(n_) = f;
+            r[n_] = t.dot(x - x_pred);
+            if (!r.allFinite()) return std::nullopt;
+            const Vector dx = A.partialPivLu().solve(-r);
+            if (!dx.allFinite()) return std::nullopt;
+            x += dx;
+            if (dx.lpNorm<Eigen::Infinity>() <= s_.newton_tolerance * (1.0 + x.lpNorm<Eigen::Infinity>())) {
+                const Vector fx = p_.f(u_of(x), lambda_of(x));
+                if (fx.allFinite() && fx.lpNorm<Eigen::Infinity>() <= s_.residual_tolerance) return k;
+            }
+        }
+        return std::nullopt;
+    }
+
+    Eval evaluate(const Vector& x, const Vector& t_ref) const {
+        Eval e;
+        e.x = x;
+        Vector f, fl;
+        Matrix fu;
+        p_.jacobians(u_of(x), lambda_of(x), f, fu, fl);
+        Matrix A(n_ + 1, n_ + 1);
+        A.topLeftCorner(n_, n_) = fu;
+        A.topRightCorner(n_, 1) = fl;
+        A.row(n_) = t_ref.transpose();
+        Vector rhs = Vector::Zero(n_ + 1);
+        rhs[n_] = 1.0;
+        e.t = A.partialPivLu().solve(rhs);
+        e.t.normalize();
+        if (e.t.dot(t_ref) < 0.0) e.t = -e.t;
+        A.row(n_) = e.t.transpose();
+        e.det = A.partialPivLu().determinant();
+        e.stab = stability_of(fu);
+        e.piece = p_.smooth_piece(u_of(x), lambda_of(x));
+        return e;
+    }
+
+    // The branch point at distance sigma along base's tangent (the corrector's hyperplane is
+    // orthogonal to base.t), used to refine and to locate inside an accepted step.
+    std::optional<Eval> point_at(const Eval& base, double sigma) const {
+        const Vector pred = base.x + sigma * base.t;
+        Vector x;
+        if (!correct(x, pred, base.t)) return std::nullopt;
+        return evaluate(x, base.t);
+    }
+
+    // Regula falsi (Illinois) on psi along the step base -> end (length h). Returns the point
+    // with psi closest to 0 once the bracket is narrower than the location tolerance in lambda.
+    template <class Psi>
+    Eval locate(const Eval& base, const Eval& end, double h, Psi psi) const {
+        double a = 0.0, b = h, fa = psi(base), fb = psi(end);
+        Eval ea = base, eb = end;
+        int side = 0;
+        for (int it = 0; it < 80; ++it) {
+            if (std::abs(lambda_of(eb.x) - lambda_of(ea.x)) <= s_.locate_tolerance &&
+                (eb.x - ea.x).lpNorm<Eigen::Infinity>() <= 1e3 * s_.locate_tolerance)
+                break;
+            double c = (fa * b - fb * a) / (fa - fb);
+            if (!(c > a && c < b)) c = 0.5 * (a + b);
+            const auto ec = point_at(base, c);
+            if (!ec) {  // corrector trouble inside the step: fall back to bisection
+                c = 0.5 * (a + b);
+                const auto em = point_at(base, c);
+                if (!em) break;
+                const double fm = psi(*em);
+                if ((fm < 0) == (fa < 0)) { a = c; fa = fm; ea = *em; } else { b = c; fb = fm; eb = *em; }
+                continue;
+            }
+            const double fc = psi(*ec);
+            if (fc == 0.0) return *ec;
+            if ((fc < 0) == (fa < 0)) {
+                a = c; fa = fc; ea = *ec;
+                if (side == -1) fb /= 2;
+                side = -1;
+            } else {
+                b = c; fb = fc; eb = *ec;
+                if (side == +1) fa /= 2;
+                side = +1;
+            }
+        }
+        return std::abs(fa) < std::abs(fb) ? ea : eb;
+    }
+
+    SpecialPoint make_special(PointType type, const Eval& e, const Eval& before, const Eval& after) const {
+        SpecialPoint sp;
+        sp.type = type;
+        sp.u = u_of(e.x);
+        sp.lambda = lambda_of(e.x);
+        sp.eigenvalues = e.stab.eigenvalues;
+        sp.after_point = static_cast<int>(branch_.points.size()) - 1;
+        sp.unstable_before = before.stab.unstable;
+        sp.unstable_after = after.stab.unstable;
+        return sp;
+    }
+
+    void add_hopf(const Eval& A, const Eval& B, double h);
+    void add_branch_point(const Eval& A, const Eval& B, double h);
+    void scan(const Eval& A, const Eval& B, double h, int depth);
+    void record_end(const Eval& e, const std::string& why, bool failed) {
+        SpecialPoint sp = make_special(PointType::EP, e, e, e);
+        sp.note = why;
+        branch_.special.push_back(sp);
+        branch_.stop_reason = why;
+        branch_.failed = failed;
+    }
+    void push(const Eval& e) {
+        BranchPoint bp;
+        bp.u = u_of(e.x);
+        bp.lambda = lambda_of(e.x);
+        bp.tangent = e.t;
+        bp.arclength = branch_.points.empty() ? 0.0
+                                              : branch_.points.back().arclength +
+                                                    (e.x - (Vector(n_ + 1) << branch_.points.back().u, branch_.points.back().lambda).finished()).norm();
+        bp.stability = e.stab;
+        branch_.points.push_back(std::move(bp));
+    }
+};
+
+// Sign-change tests between two points. Hopf: the number of unstable eigenvalues that belong to
+// complex pairs changes. A real pair +-a (a neutral saddle) never counts, and a complex pair with
+// a small imaginary part still does; when a pair also turns real inside the step the step is
+// bisected until the two things happen in different sub-steps.
+void Continuer::scan(const Eval& A, const Eval& B, double h, int depth) {
+    const bool lp = (A.t[n_] > 0) != (B.t[n_] > 0);
+    const bool bp = (A.det > 0) != (B.det > 0);
+    const bool hb = A.stab.unstable_complex != B.stab.unstable_complex;
+    const bool collision = A.stab.complex_count != B.stab.complex_count;
+    const bool piece = A.piece != B.piece;
+    const bool stability_changed = A.stab.unstable != B.stab.unstable;
+    if (!lp && !bp && !hb && !(piece && stability_changed)) return;
+
+    if (piece && depth < s_.max_refinement_depth + 40) {
+        // Isolate the breakpoint: bisect on which piece the point lies in.
+        double a = 0.0, b = h;
+        Eval ea = A, eb = B;
+        for (int it = 0; it < 60 && (b - a) > 1e-13 * (1.0 + h); ++it) {
+            const double c = 0.5 * (a + b);
+            const auto ec = point_at(A, c);
+            if (!ec) break;
+            if (ec->piece == A.piece) { a = c; ea = *ec; } else { b = c; eb = *ec; }
+        }
+        if (ea.piece == A.piece && eb.piece != A.piece) {
+            const bool jump = ea.stab.unstable != eb.stab.unstable;
+            if (jump) {
+                SpecialPoint sp = make_special(PointType::NS_fit, eb, ea, eb);
+                sp.note = "stability changes across " + p_.describe_breakpoint(ea.piece, eb.piece) +
+                          " (the Jacobian jumps there)";
+                branch_.special.push_back(sp);
+            }
+            const double h1 = (ea.x - A.x).dot(A.t);
+            const double h2 = (B.x - eb.x).dot(eb.t);
+            if (h1 > 0) scan(A, ea, h1, depth + 1);
+            if (h2 > 0) scan(eb, B, h2, depth + 1);
+            return;
+        }
+    }
+    const int kinds = int(lp) + int(bp) + int(hb);
+    if ((kinds > 1 || (hb && collision)) && depth < s_.max_refinement_depth) {
+        if (const auto M = point_at(A, 0.5 * h)) {
+            scan(A, *M, 0.5 * h, depth + 1);
+            scan(*M, B, (B.x - M->x).dot(M->t), depth + 1);
+            return;
+        }
+    }
+    if (lp) {
+        const Eval e = locate(A, B, h, [this](const Eval& q) { return q.t[n_]; });
+        branch_.special.push_back(make_special(PointType::LP, e, A, B));
+    }
+    if (bp) add_branch_point(A, B, h);
+    if (hb) add_hopf(A, B, h);
+}
+
+void Continuer::add_branch_point(const Eval& A, const Eval& B, double h) {
+    const Eval e = locate(A, B, h, [](const Eval& q) { return q.det; });
+    SpecialPoint sp = make_special(PointType::BP, e, A, B);
+    // The other branch: the null space of [fu fl] is two-dimensional at a simple branch point;
+    // its direction is the null vector orthogonal to this branch's tangent.
+    Vector f, fl;
+    Matrix fu;
+    p_.jacobians(u_of(e.x), lambda_of(e.x), f, fu, fl);
+    Matrix J(n_, n_ + 1);
+    J << fu, fl;
+    Eigen::JacobiSVD<Matrix> svd(J, Eigen::ComputeFullV);
+    const Matrix V = svd.matrixV();
+    const Vector v1 = V.col(n_), v2 = V.col(n_ - 1);  // the two smallest singular values
+    Vector other = v1 - v1.dot(e.t) * e.t;
+    const Vector other2 = v2 - v2.dot(e.t) * e.t;
+    if (other2.norm() > other.norm()) other = other2;
+    sp.switch_direction = other.normalized();
+    branch_.special.push_back(sp);
+}
+
+void Continuer::add_hopf(const Eval& A, const Eval& B, double h) {
+    // The crossing pair: the (Im > 0) eigenvalues at A and B of opposite real sign nearest in the
+    // complex plane; it is then followed by its frequency while locating.
+    double best = std::numeric_limits<double>::infinity(), omega = 0.0;
+    for (const auto& a : A.stab.eigenvalues) {
+        if (a.imag() <= 0) continue;
+        for (const auto& b : B.stab.eigenvalues) {
+            if (b.imag() <= 0 || (a.real() > 0) == (b.real() > 0)) continue;
+            const double d = std::abs(a - b);
+            if (d < best) { best = d; omega = 0.5 * (a.imag() + b.imag()); }
+        }
+    }
+    if (!std::isfinite(best)) return;  // the change came from a pair turning real: no Hopf
+    auto psi = [omega](const Eval& q) {
+        double re = 0.0, dist = std::numeric_limits<double>::infinity();
+        for (const auto& l : q.stab.eigenvalues) {
+            if (l.imag() > 0 && std::abs(l.imag() - omega) < dist) { dist = std::abs(l.imag() - omega); re = l.real(); }
+        }
+        return re;
+    };
+    const Eval e = locate(A, B, h, psi);
+    SpecialPoint sp = make_special(PointType::HB, e, A, B);
+    double dist = std::numeric_limits<double>::infinity();
+    for (const auto& l : e.stab.eigenvalues) {
+        if (l.imag() > 0 && std::abs(l.imag() - omega) < dist) { dist = std::abs(l.imag() - omega); sp.frequency = l.imag(); }
+    }
+    sp.lyapunov1 = first_lyapunov_coefficient(p_, u_of(e.x), lambda_of(e.x), sp.frequency);
+    branch_.special.push_back(sp);
+}
+
+Branch Continuer::run(const Vector& u0, double lambda0, const Vector* initial_tangent) {
+    Vector x0(n_ + 1);
+    if (initial_tangent) {
+        // Branch switching: correct onto the new branch in the hyperplane through the guess
+        // orthogonal to the requested direction (a fixed-lambda Newton would fall back onto the
+        // branch point, where the equilibrium is singular).
+        Vector guess(n_ + 1);
+        guess << u0, lambda0;
+        if (!correct(x0, guess, initial_tangent->normalized())) {
+            throw ConvergenceError("the corrector did not converge onto the switched branch");
+        }
+    } else {
+        x0 << solve_equilibrium(p_, u0, lambda0, s_), lambda0;
+    }
+    if (auto why = p_.outside_domain(u_of(x0), lambda_of(x0))) {
+        throw ConvergenceError("the start point is outside the domain: " + *why);
+    }
+    Vector t_ref;
+    if (initial_tangent) {
+        t_ref = initial_tangent->normalized();
+    } else {
+        t_ref = Vector::Zero(n_ + 1);
+        t_ref[n_] = s_.direction >= 0 ? 1.0 : -1.0;
+    }
+    Eval A = evaluate(x0, t_ref);
+    if (initial_tangent) A.t = t_ref;  // leave a branch point along the requested direction
+    push(A);
+    double ds = s_.ds;
+    while (true) {
+        if (static_cast<int>(branch_.points.size()) >= s_.max_points) {
+            record_end(A, "point budget of " + std::to_string(s_.max_points) + " points reached", false);
+            break;
+        }
+        Vector x;
+        const auto iters = correct(x, A.x + ds * A.t, A.t);
+        std::optional<Eval> B;
+        if (iters) B = evaluate(x, A.t);
+        // Reject a step that turned the tangent by more than ~25 deg: it may have jumped branches.
+        if (!B || B->t.dot(A.t) < 0.9) {
+            ds *= 0.5;
+            if (ds < s_.ds_min) {
+                std::ostringstream os;
+                os.precision(10);
+                os << "the corrector failed with the step size below its minimum " << s_.ds_min
+                   << " at lambda = " << lambda_of(A.x);
+                record_end(A, os.str(), true);
+                break;
+            }
+            continue;
+        }
+        // Domain: keep the last point inside it (bisection on the step).
+        if (auto why = p_.outside_domain(u_of(B->x), lambda_of(B->x))) {
+            double a = 0.0, b = ds;
+            Eval inside = A;
+            for (int it = 0; it < 50 && b - a > 1e-12 * (1.0 + ds); ++it) {
+                const double c = 0.5 * (a + b);
+                const auto ec = point_at(A, c);
+                if (ec && !p_.outside_domain(u_of(ec->x), lambda_of(ec->x))) { a = c; inside = *ec; } else { b = c; }
+            }
+            scan(A, inside, a, 0);
+            push(inside);
+            record_end(inside, "left the domain: " + *why, false);
+            break;
+        }
+        // Parameter bound: end exactly on it.
+        const double lam = lambda_of(B->x);
+        if (lam > s_.lambda_max || lam < s_.lambda_min) {
+            const double bound = lam > s_.lambda_max ? s_.lambda_max : s_.lambda_min;
+            const Eval e = locate(A, *B, ds, [&](const Eval& q) { return lambda_of(q.x) - bound; });
+            scan(A, e, (e.x - A.x).dot(A.t), 0);
+            push(e);
+            record_end(e, "parameter bound reached", false);
+            break;
+        }
+        scan(A, *B, ds, 0);
+        push(*B);
+        A = *B;
+        if (*iters <= s_.fast_iterations) ds = std::min(ds * s_.ds_grow, s_.ds_max);
+    }
+    return std::move(branch_);
+}
+
+}  // namespace
+
+Vector solve_equilibrium(const Problem& p, Vector u, double lambda, const ContinuationSettings& s) {
+    const int max_iterations = 4 * s.newton_max_iterations;
+    double last_step = std::numeric_limits<double>::infinity();
+    double residual = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < max_iterations; ++k) {
+        Vector f, fl;
+        Matrix fu;
+        p.jacobians(u, lambda, f, fu, fl);
+        if (!f.allFinite()) break;
+        residual = f.lpNorm<Eigen::Infinity>();
+        // Converged: a small residual after a small step, or (at a singular equilibrium, where
+        // Newton creeps) a residual far below the tolerance.
+        if ((residual <= s.residual_tolerance && last_step <= s.newton_tolerance * (1.0 + u.lpNorm<Eigen::Infinity>())) ||
+            residual <= 1e-6 * s.residual_tolerance) {
+            return u;
+        }
+        const Vector du = fu.partialPivLu().solve(-f);
+        if (!du.allFinite()) break;
+        // Damped Newton: halve the step until the residual drops (far from the root only).
+        double step = 1.0;
+        Vector trial = u + du;
+        for (int b = 0; b < 30; ++b) {
+            const Vector ft = p.f(trial, lambda);
+            if (ft.allFinite() && ft.lpNorm<Eigen::Infinity>() <= std::max((1.0 - 0.25 * step) * residual, s.residual_tolerance)) break;
+            step *= 0.5;
+            trial = u + step * du;
+        }
+        last_step = (trial - u).lpNorm<Eigen::Infinity>();
+        u = trial;
+    }
+    std::ostringstream os;
+    os.precision(6);
+    os << "Newton did not converge to an equilibrium at lambda = " << lambda << " (|f|_inf = " << residual
+       << " after " << max_iterations << " iterations)";
+    throw ConvergenceError(os.str());
+}
+
+Branch continue_branch(const Problem& p, const Vector& u0, double lambda0, const ContinuationSettings& s,
+                       const Vector* initial_tangent) {
+    return Continuer(p, s).run(u0, lambda0, initial_tangent);
+}
+
+}  // namespace f15::engine

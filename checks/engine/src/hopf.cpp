@@ -1,0 +1,98 @@
+#include "f15/engine/hopf.hpp"
+
+#include <Eigen/Dense>
+#include <Eigen/Eigenvalues>
+#include <complex>
+
+namespace f15::engine {
+namespace {
+
+using Complex = std::complex<double>;
+using CVector = Eigen::VectorXcd;
+using CMatrix = Eigen::MatrixXcd;
+
+// Steps of the central differences: the error of B is O(h^2) + O(eps/h) in relative terms, of C
+// O(h^2) + O(eps/h^2); these balance both near 1e-8 relative for states of order 1-100.
+constexpr double kStepB = 1e-5;
+constexpr double kStepC = 1e-4;
+
+class Derivatives {
+public:
+    Derivatives(const Problem& p, const Vector& u, double lambda) : p_(p), u_(u), lambda_(lambda) {}
+
+    Matrix jac(const Vector& u) const {
+        Vector f, fl;
+        Matrix fu;
+        p_.jacobians(u, lambda_, f, fu, fl);
+        return fu;
+    }
+    // d2f[a, b] for real a, b.
+    Vector B(const Vector& a, const Vector& b) const {
+        const double nb = b.norm();
+        if (nb == 0.0) return Vector::Zero(u_.size());
+        const double h = kStepB / nb;
+        return (jac(u_ + h * b) * a - jac(u_ - h * b) * a) / (2.0 * h);
+    }
+    // d3f[a, b, c] for real a, b, c.
+    Vector C(const Vector& a, const Vector& b, const Vector& c) const {
+        const double nb = b.norm(), nc = c.norm();
+        if (nb == 0.0 || nc == 0.0) return Vector::Zero(u_.size());
+        const double hb = kStepC / nb, hc = kStepC / nc;
+        return (jac(u_ + hb * b + hc * c) * a - jac(u_ - hb * b + hc * c) * a - jac(u_ + hb * b - hc * c) * a +
+                jac(u_ - hb * b - hc * c) * a) / (4.0 * hb * hc);
+    }
+    // Complex arguments by multilinearity over real and imaginary parts.
+    CVector B(const CVector& x, const CVector& y) const {
+        const Vector xr = x.real(), xi = x.imag(), yr = y.real(), yi = y.imag();
+        return (B(xr, yr) - B(xi, yi)).cast<Complex>() + Complex(0, 1) * (B(xr, yi) + B(xi, yr)).cast<Complex>();
+    }
+    CVector C(const CVector& x, const CVector& y, const CVector& z) const {
+        const Vector parts[3][2] = {{x.real(), x.imag()}, {y.real(), y.imag()}, {z.real(), z.imag()}};
+        CVector sum = CVector::Zero(u_.size());
+        for (int i = 0; i < 2; ++i)
+            for (int j = 0; j < 2; ++j)
+                for (int k = 0; k < 2; ++k) {
+                    const Complex factor = std::pow(Complex(0, 1), i + j + k);
+                    sum += factor * C(parts[0][i], parts[1][j], parts[2][k]).cast<Complex>();
+                }
+        return sum;
+    }
+
+private:
+    const Problem& p_;
+    Vector u_;
+    double lambda_;
+};
+
+// The eigenvector of M for the eigenvalue nearest target.
+CVector eigenvector_near(const Matrix& M, Complex target) {
+    Eigen::EigenSolver<Matrix> es(M);
+    int best = 0;
+    for (int i = 1; i < es.eigenvalues().size(); ++i) {
+        if (std::abs(es.eigenvalues()[i] - target) < std::abs(es.eigenvalues()[best] - target)) best = i;
+    }
+    return es.eigenvectors().col(best);
+}
+
+}  // namespace
+
+double first_lyapunov_coefficient(const Problem& p, const Vector& u, double lambda, double omega) {
+    const Derivatives d(p, u, lambda);
+    const Matrix A = d.jac(u);
+    const int n = static_cast<int>(u.size());
+    const Complex iw(0.0, omega);
+    CVector q = eigenvector_near(A, iw);
+    q.normalize();
+    CVector pv = eigenvector_near(A.transpose(), -iw);
+    pv /= std::conj(pv.dot(q));  // Eigen's dot conjugates the first argument: <p, q> = p^H q = 1
+    const CVector qb = q.conjugate();
+    const CVector b_qqb = d.B(q, qb);
+    const CVector b_qq = d.B(q, q);
+    const CVector s1 = A.cast<Complex>().partialPivLu().solve(b_qqb);
+    const CMatrix shifted = (Complex(2.0) * iw) * CMatrix::Identity(n, n) - A.cast<Complex>();
+    const CVector s2 = shifted.partialPivLu().solve(b_qq);
+    const Complex value = pv.dot(d.C(q, q, qb)) - 2.0 * pv.dot(d.B(q, s1)) + pv.dot(d.B(qb, s2));
+    return value.real() / (2.0 * omega);
+}
+
+}  // namespace f15::engine

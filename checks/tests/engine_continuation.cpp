@@ -1,0 +1,153 @@
+// The continuation engine on problems with known answers (label `engine`).
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "engine_problems.hpp"
+#include "f15/engine/continuation.hpp"
+
+using namespace f15;
+using engine::PointType;
+using engine::Vector;
+
+namespace {
+// The location requirement for special points, in the parameter.
+constexpr double kLocate = 1e-9;
+
+std::vector<engine::SpecialPoint> of_type(const engine::Branch& b, PointType t) {
+    std::vector<engine::SpecialPoint> out;
+    for (const auto& s : b.special)
+        if (s.type == t) out.push_back(s);
+    return out;
+}
+}  // namespace
+
+TEST_CASE("fold y' = l - y^2: one LP at l = 0", "[engine][fold]") {
+    const auto p = checks::fold_problem();
+    engine::ContinuationSettings s;
+    s.lambda_min = -1.0;
+    s.lambda_max = 2.0;
+    s.direction = -1;
+    s.ds = 0.1;
+    s.ds_max = 0.2;
+    const auto b = engine::continue_branch(p, Vector::Constant(1, 1.0), 1.0, s);
+    const auto lps = of_type(b, PointType::LP);
+    REQUIRE(lps.size() == 1);
+    CHECK(std::abs(lps[0].lambda) <= kLocate);
+    CHECK(std::abs(lps[0].u[0]) <= 1e-4);  // y = sqrt(l) near the fold: 1e-9 in l is 3e-5 in y
+    CHECK(of_type(b, PointType::BP).empty());
+    CHECK(of_type(b, PointType::HB).empty());
+    // The branch turns: it starts on y > 0 (stable) and ends on y < 0 (unstable) at l = 2.
+    CHECK(b.points.front().stability.unstable == 0);
+    CHECK(b.points.back().stability.unstable == 1);
+    CHECK(b.points.back().u[0] < -1.0);
+    CHECK(b.stop_reason == "parameter bound reached");
+    CHECK(b.points.back().lambda == Approx(2.0).margin(1e-10));
+}
+
+TEST_CASE("pitchfork y' = l y - y^3: BP at 0 and both branches by switching", "[engine][pitchfork]") {
+    const auto p = checks::pitchfork_problem();
+    engine::ContinuationSettings s;
+    s.lambda_min = -1.0;
+    s.lambda_max = 1.0;
+    s.ds = 0.05;
+    s.ds_max = 0.1;
+    const auto trivial = engine::continue_branch(p, Vector::Constant(1, 0.0), -1.0, s);
+    const auto bps = of_type(trivial, PointType::BP);
+    REQUIRE(bps.size() == 1);
+    CHECK(std::abs(bps[0].lambda) <= kLocate);
+    REQUIRE(bps[0].switch_direction.size() == 2);
+    // The other branch leaves along u (the trivial one along l).
+    CHECK(std::abs(bps[0].switch_direction[0]) == Approx(1.0).margin(1e-6));
+    for (double sign : {+1.0, -1.0}) {
+        const engine::Vector dir = sign * bps[0].switch_direction;
+        const engine::Vector start = bps[0].u + 0.05 * dir.head(1);
+        const auto other = engine::continue_branch(p, start, bps[0].lambda + 0.05 * dir[1], s, &dir);
+        REQUIRE(other.points.size() > 5);
+        for (const auto& pt : other.points) CHECK(pt.u[0] * pt.u[0] == Approx(pt.lambda).margin(1e-9));
+        CHECK(sign * other.points.back().u[0] == Approx(1.0).margin(1e-9));  // reaches l = 1 at y = +-1
+        CHECK(other.points.back().stability.unstable == 0);  // supercritical: the new branches are stable
+    }
+}
+
+TEST_CASE("Hopf normal form: HB at l = 0 with frequency 1 and the known Lyapunov coefficient", "[engine][hopf]") {
+    for (double sigma : {-1.0, +1.0}) {
+        const auto p = checks::hopf_problem(sigma);
+        engine::ContinuationSettings s;
+        s.lambda_min = -1.0;
+        s.lambda_max = 1.0;
+        s.ds = 0.1;
+        const auto b = engine::continue_branch(p, Vector::Zero(2), -1.0, s);
+        const auto hbs = of_type(b, PointType::HB);
+        REQUIRE(hbs.size() == 1);
+        CHECK(std::abs(hbs[0].lambda) <= kLocate);
+        CHECK(hbs[0].frequency == Approx(1.0).epsilon(1e-9));
+        // l1 depends on the normalisation of q; with Kuznetsov's <q, q> = 1, x = 2 Re(z q) gives
+        // |x|^2 = 2 |z|^2, so z' = i z + 2 sigma z |z|^2 and l1 = Re(g21)/(2 w) = 2 sigma / w.
+        // Tolerance: the central differences of B and C are accurate to ~1e-8 relative.
+        CHECK(hbs[0].lyapunov1 == Approx(2.0 * sigma).epsilon(1e-6));
+        CHECK(hbs[0].unstable_before == 0);
+        CHECK(hbs[0].unstable_after == 2);
+    }
+}
+
+TEST_CASE("a neutral saddle is not a Hopf point", "[engine][hopf]") {
+    // x' = y, y' = l x: eigenvalues +-sqrt(l) pass from +-i sqrt(-l) (a centre, l < 0) through 0
+    // to a real pair +-sqrt(l). Re stays 0 for l < 0: no eigenvalue crosses with Im != 0.
+    // Shifted so that the real pair crosses zero as a neutral saddle: x' = y + (x^2 - l), y' = x.
+    const auto p = checks::make_problem(2, [](const engine::Vector& u, double l, engine::Vector& f,
+                                              engine::Matrix& fu, engine::Vector& fl) {
+        // Linear with eigenvalues l + 1 +- 1 ... a saddle with trace 2l: the real pair (l+1, l-1)
+        // crosses zero one at a time; no complex pair exists.
+        f.resize(2);
+        f << (l + 1) * u[0], (l - 1) * u[1];
+        fu.resize(2, 2);
+        fu << l + 1, 0, 0, l - 1;
+        fl.resize(2);
+        fl << u[0], u[1];
+    });
+    engine::ContinuationSettings s;
+    s.lambda_min = -0.5;
+    s.lambda_max = 0.5;
+    const auto b = engine::continue_branch(p, engine::Vector::Zero(2), -0.5, s);
+    CHECK(of_type(b, PointType::HB).empty());
+}
+
+TEST_CASE("a complex pair with a small imaginary part crossing is a Hopf point", "[engine][hopf]") {
+    const auto p = checks::hopf_problem(-1.0, 1e-3);
+    engine::ContinuationSettings s;
+    s.lambda_min = -0.01;
+    s.lambda_max = 0.01;
+    s.ds = 1e-3;
+    s.ds_max = 2e-3;
+    const auto b = engine::continue_branch(p, engine::Vector::Zero(2), -0.01, s);
+    const auto hbs = of_type(b, PointType::HB);
+    REQUIRE(hbs.size() == 1);
+    CHECK(std::abs(hbs[0].lambda) <= kLocate);
+    CHECK(hbs[0].frequency == Approx(1e-3).epsilon(1e-6));
+}
+
+TEST_CASE("CSTR (AUTO demo ab): both folds at their closed-form locations", "[engine][cstr]") {
+    const checks::Cstr cstr;
+    const auto p = cstr.problem();
+    engine::ContinuationSettings s;
+    s.lambda_min = 0.0;
+    s.lambda_max = 0.2;
+    s.ds = 0.01;
+    s.ds_max = 0.05;
+    s.max_points = 5000;
+    // Start on the low-conversion branch at small D (x1 from the closed form).
+    const double x1 = 0.02;
+    engine::Vector u0(2);
+    u0 << x1, cstr.x2_of(x1);
+    const auto b = engine::continue_branch(p, u0, cstr.D_of(x1), s);
+    const auto lps = of_type(b, PointType::LP);
+    REQUIRE(lps.size() == 2);
+    const auto fx = cstr.fold_x1();
+    // The branch meets the fold at small x1 (D = 0.1057...) first, then the one at large x1.
+    CHECK(lps[0].lambda == Approx(cstr.D_of(fx[0])).margin(kLocate));
+    CHECK(lps[1].lambda == Approx(cstr.D_of(fx[1])).margin(kLocate));
+    CHECK(lps[0].u[0] == Approx(fx[0]).margin(1e-4));
+    CHECK(lps[1].u[0] == Approx(fx[1]).margin(1e-4));
+    // And every point lies on the closed-form equilibrium curve.
+    for (const auto& pt : b.points) CHECK(pt.lambda == Approx(cstr.D_of(pt.u[0])).epsilon(1e-9));
+}

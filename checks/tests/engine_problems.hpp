@@ -1,0 +1,95 @@
+#pragma once
+// Small problems with known answers for the engine tests.
+#include <cmath>
+
+#include "f15/engine/problem.hpp"
+
+namespace f15::checks {
+
+using engine::Matrix;
+using engine::Vector;
+
+// A problem from a callable giving f, df/du, df/dl.
+template <class F>
+class LambdaProblem : public engine::Problem {
+public:
+    LambdaProblem(int n, F f) : n_(n), f_(f) {}
+    int dimension() const override { return n_; }
+    Vector f(const Vector& u, double l) const override {
+        Vector f, fl;
+        Matrix fu;
+        f_(u, l, f, fu, fl);
+        return f;
+    }
+    void jacobians(const Vector& u, double l, Vector& f, Matrix& fu, Vector& fl) const override { f_(u, l, f, fu, fl); }
+
+private:
+    int n_;
+    F f_;
+};
+template <class F>
+LambdaProblem<F> make_problem(int n, F f) {
+    return LambdaProblem<F>(n, f);
+}
+
+// The thesis's fold example y' = l - y^2: LP at (l, y) = (0, 0).
+inline auto fold_problem() {
+    return make_problem(1, [](const Vector& u, double l, Vector& f, Matrix& fu, Vector& fl) {
+        f = Vector::Constant(1, l - u[0] * u[0]);
+        fu = Matrix::Constant(1, 1, -2.0 * u[0]);
+        fl = Vector::Constant(1, 1.0);
+    });
+}
+
+// The thesis's pitchfork y' = l y - y^3: BP at (0, 0), branches y = 0 and y^2 = l.
+inline auto pitchfork_problem() {
+    return make_problem(1, [](const Vector& u, double l, Vector& f, Matrix& fu, Vector& fl) {
+        const double y = u[0];
+        f = Vector::Constant(1, l * y - y * y * y);
+        fu = Matrix::Constant(1, 1, l - 3.0 * y * y);
+        fl = Vector::Constant(1, y);
+    });
+}
+
+// Hopf normal form x' = l x - w y + s x r2, y' = w x + l y + s y r2 (r2 = x^2 + y^2): HB at l = 0
+// with frequency w; cycles of radius sqrt(-l/s); first Lyapunov coefficient s/w... for w = 1 it is s.
+inline auto hopf_problem(double sigma, double omega = 1.0) {
+    return make_problem(2, [sigma, omega](const Vector& u, double l, Vector& f, Matrix& fu, Vector& fl) {
+        const double x = u[0], y = u[1], r2 = x * x + y * y;
+        f.resize(2);
+        f << l * x - omega * y + sigma * x * r2, omega * x + l * y + sigma * y * r2;
+        fu.resize(2, 2);
+        fu << l + sigma * (r2 + 2 * x * x), -omega + 2 * sigma * x * y, omega + 2 * sigma * x * y,
+            l + sigma * (r2 + 2 * y * y);
+        fl.resize(2);
+        fl << x, y;
+    });
+}
+
+// The A -> B reaction in a CSTR (Uppal, Ray and Poore 1974; AUTO-07p demo 'ab'):
+//   x1' = -x1 + D (1 - x1) exp(x2),  x2' = -x2 + D B (1 - x1) exp(x2) - beta x2,
+// continued in the Damkoehler number D. On equilibria x2 = B x1/(1 + beta) and
+// D = x1 exp(-x2)/(1 - x1), so folds (dD/dx1 = 0) lie exactly where x1 (1 - x1) = (1 + beta)/B.
+struct Cstr {
+    double B = 14.0, beta = 2.0;
+    double x2_of(double x1) const { return B * x1 / (1.0 + beta); }
+    double D_of(double x1) const { return x1 * std::exp(-x2_of(x1)) / (1.0 - x1); }
+    std::array<double, 2> fold_x1() const {
+        const double disc = std::sqrt(1.0 - 4.0 * (1.0 + beta) / B);
+        return {0.5 * (1.0 - disc), 0.5 * (1.0 + disc)};
+    }
+    auto problem() const {
+        const double B_ = B, beta_ = beta;
+        return make_problem(2, [B_, beta_](const Vector& u, double D, Vector& f, Matrix& fu, Vector& fl) {
+            const double x1 = u[0], x2 = u[1], e = std::exp(x2);
+            f.resize(2);
+            f << -x1 + D * (1 - x1) * e, -x2 + D * B_ * (1 - x1) * e - beta_ * x2;
+            fu.resize(2, 2);
+            fu << -1 - D * e, D * (1 - x1) * e, -D * B_ * e, -1 + D * B_ * (1 - x1) * e - beta_;
+            fl.resize(2);
+            fl << (1 - x1) * e, B_ * (1 - x1) * e;
+        });
+    }
+};
+
+}  // namespace f15::checks
