@@ -8,4 +8,8 @@ namespace f15::cli {
 int run_eval(std::istream& in, std::ostream& out, std::ostream& err);
 std::string eval_help_footer();
 
+// `f15check run RUNFILE --out DIR`: exit 0 with the outputs written, or 2 with one error line
+// (a malformed run file, a start that does not converge); nothing half-written is left.
+int run_run(const std::string& run_file, const std::string& out_dir, std::ostream& err);
+
 }  // namespace f15::cli

@@ -14,9 +14,16 @@ int main(int argc, char** argv) {
                 "JSON from stdin; print JSON to stdout");
     eval->footer(f15::cli::eval_help_footer());
 
+    auto* run = app.add_subcommand("run", "Execute a run file (continuation of equilibria) and write branch.json, "
+                                          "special_points.json and branch.csv into --out");
+    std::string run_file, out_dir;
+    run->add_option("RUNFILE", run_file, "run file (JSON, schema f15check-run/1)")->required();
+    run->add_option("--out", out_dir, "output folder (created if needed)")->required();
+
     CLI11_PARSE(app, argc, argv);
     try {
         if (app.got_subcommand(eval)) return f15::cli::run_eval(std::cin, std::cout, std::cerr);
+        if (app.got_subcommand(run)) return f15::cli::run_run(run_file, out_dir, std::cerr);
     } catch (const std::exception& e) {
         std::cerr << "f15check: " << e.what() << "\n";
         return 2;

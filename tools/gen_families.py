@@ -375,6 +375,12 @@ def gen_fast(fams, spec):
             for slot, v in zip(sl, values):
                 candidates.append((a["id"], src, slot, v))
 
+    breakpoints = []
+    for name, fam in fams.items():
+        for piece in fam["pieces"][1:]:
+            iv = piece["interval"]
+            if iv.get("lower") is not None:
+                breakpoints.append((name, iv["variable"], literal_text_of(iv["lower"], iv, "lower")))
     slots_hpp = [HEADER, "#pragma once\n", "#include <array>", "#include <cstddef>\n",
            "namespace f15::model::generated {\n",
            f"inline constexpr std::size_t kSlotCount = {len(slots.rows)};\n",
@@ -390,6 +396,11 @@ def gen_fast(fams, spec):
            "struct LiteralCandidate {\n    const char* ambiguity;\n    const char* source;\n    std::size_t slot;\n    const char* text;\n    double value;\n};",
            f"inline constexpr std::size_t kCandidateCount = {len(candidates)};",
            "extern const std::array<LiteralCandidate, kCandidateCount> kLiteralCandidates;\n",
+           "// Where the piecewise families switch pieces (RAL in rad, BETA in deg), as printed.",
+           "struct Breakpoint {\n    const char* family;\n    const char* variable;\n    double value;\n};",
+           f"inline constexpr std::array<Breakpoint, {len(breakpoints)}> kBreakpoints = {{{{",
+           *[f'    Breakpoint{{"{f}", "{v}", {cpp_lit(t) if not t.startswith("-") else "-" + cpp_lit(t)}}},' for f, v, t in breakpoints],
+           "}};\n",
            "}  // namespace f15::model::generated"]
     hpp = [HEADER, "#pragma once\n", "// The fast form's polynomial families: Horner evaluation with exact partial derivatives.",
            "// NAME(c, C, args) returns the value; NAME_d(c, C, args, d) also writes d[i] = dNAME/d(args[i]).",

@@ -27,6 +27,10 @@ const char* to_string(PointType t) {
 
 namespace {
 
+// A fold this close (relative) to a branch point is that branch point seen from a side branch:
+// locating the fold to 1e-10 in lambda, where lambda ~ s^2, leaves ~1e-5 in arclength.
+constexpr double kSameAsBranchPoint = 1e-4;
+
 // Everything known at one point on the branch.
 struct Eval {
     Vector x;  // (u, lambda)
@@ -38,7 +42,10 @@ struct Eval {
 
 class Continuer {
 public:
-    Continuer(const Problem& p, const ContinuationSettings& s) : p_(p), s_(s), n_(p.dimension()) {}
+    Continuer(const Problem& p, const ContinuationSettings& s, const Vector* origin)
+        : p_(p), s_(s), n_(p.dimension()) {
+        if (origin) branch_points_.push_back(*origin);
+    }
 
     Branch run(const Vector& u0, double lambda0, const Vector* initial_tangent);
 
@@ -47,6 +54,14 @@ private:
     const ContinuationSettings& s_;
     const int n_;
     Branch branch_;
+    std::vector<Vector> branch_points_;  // (u, lambda) of the BPs met, and of the one we left from
+
+    bool near_branch_point(const Vector& x) const {
+        for (const auto& b : branch_points_) {
+            if ((b - x).norm() <= kSameAsBranchPoint * (1.0 + x.norm())) return true;
+        }
+        return false;
+    }
 
     Vector u_of(const Vector& x) const { return x.head(n_); }
     double lambda_of(const Vector& x) const { return x[n_]; }
@@ -233,11 +248,13 @@ void Continuer::scan(const Eval& A, const Eval& B, double h, int depth) {
             return;
         }
     }
+    if (bp) add_branch_point(A, B, h);
     if (lp) {
         const Eval e = locate(A, B, h, [this](const Eval& q) { return q.t[n_]; });
-        branch_.special.push_back(make_special(PointType::LP, e, A, B));
+        // On the side branch of a pitchfork the branch point is also a turning point in lambda;
+        // AUTO labels it BP only, and so does this.
+        if (!near_branch_point(e.x)) branch_.special.push_back(make_special(PointType::LP, e, A, B));
     }
-    if (bp) add_branch_point(A, B, h);
     if (hb) add_hopf(A, B, h);
 }
 
@@ -258,6 +275,7 @@ void Continuer::add_branch_point(const Eval& A, const Eval& B, double h) {
     const Vector other2 = v2 - v2.dot(e.t) * e.t;
     if (other2.norm() > other.norm()) other = other2;
     sp.switch_direction = other.normalized();
+    branch_points_.push_back(e.x);
     branch_.special.push_back(sp);
 }
 
@@ -316,8 +334,8 @@ Branch Continuer::run(const Vector& u0, double lambda0, const Vector* initial_ta
         t_ref[n_] = s_.direction >= 0 ? 1.0 : -1.0;
     }
     Eval A = evaluate(x0, t_ref);
-    if (initial_tangent) A.t = t_ref;  // leave a branch point along the requested direction
     push(A);
+    const Eval start = A;
     double ds = s_.ds;
     while (true) {
         if (static_cast<int>(branch_.points.size()) >= s_.max_points) {
@@ -367,6 +385,12 @@ Branch Continuer::run(const Vector& u0, double lambda0, const Vector* initial_ta
         }
         scan(A, *B, ds, 0);
         push(*B);
+        // A closed branch (an isola, or a loop through two branch points) is traced once.
+        if (branch_.points.size() > 3 && (B->x - start.x).norm() <= 1.5 * ds && B->t.dot(start.t) > 0.0 &&
+            (A.x - start.x).norm() > (B->x - start.x).norm()) {
+            record_end(*B, "closed loop: the branch returned to its start", false);
+            break;
+        }
         A = *B;
         if (*iters <= s_.fast_iterations) ds = std::min(ds * s_.ds_grow, s_.ds_max);
     }
@@ -413,8 +437,8 @@ Vector solve_equilibrium(const Problem& p, Vector u, double lambda, const Contin
 }
 
 Branch continue_branch(const Problem& p, const Vector& u0, double lambda0, const ContinuationSettings& s,
-                       const Vector* initial_tangent) {
-    return Continuer(p, s).run(u0, lambda0, initial_tangent);
+                       const Vector* initial_tangent, const Vector* origin) {
+    return Continuer(p, s, origin).run(u0, lambda0, initial_tangent);
 }
 
 }  // namespace f15::engine

@@ -35,4 +35,39 @@ struct LiteralCandidate {
 inline constexpr std::size_t kCandidateCount = 22;
 extern const std::array<LiteralCandidate, kCandidateCount> kLiteralCandidates;
 
+// Where the piecewise families switch pieces (RAL in rad, BETA in deg), as printed.
+struct Breakpoint {
+    const char* family;
+    const char* variable;
+    double value;
+};
+inline constexpr std::array<Breakpoint, 26> kBreakpoints = {{
+    Breakpoint{"CFYP", "RAL", 0.52359998},
+    Breakpoint{"CFYP", "RAL", 0.610865},
+    Breakpoint{"CFYR", "RAL", -0.06981},
+    Breakpoint{"CFYR", "RAL", 0.0},
+    Breakpoint{"CFYR", "RAL", 0.523599},
+    Breakpoint{"CFYR", "RAL", 0.61087},
+    Breakpoint{"CYDAD", "RAL", 0.55851},
+    Breakpoint{"CYDAD", "RAL", 0.61087},
+    Breakpoint{"CMLP", "RAL", 0.29671},
+    Breakpoint{"CMLP", "RAL", 0.34907},
+    Breakpoint{"CMLR", "RAL", 0.7854},
+    Breakpoint{"CMLR", "RAL", 0.87266},
+    Breakpoint{"DCLB", "RAL", 0.0},
+    Breakpoint{"DCLB", "RAL", 0.209434},
+    Breakpoint{"CMMQ_OLD", "RAL", 0.25307},
+    Breakpoint{"CMMQ_OLD", "RAL", 0.29671},
+    Breakpoint{"CMNP", "RAL", 0.55851},
+    Breakpoint{"CMNP", "RAL", 0.61087},
+    Breakpoint{"CMNR", "RAL", -0.069813},
+    Breakpoint{"CMNR", "RAL", 0.0},
+    Breakpoint{"CMNR", "RAL", 0.78539801},
+    Breakpoint{"CMNR", "RAL", 0.95993102},
+    Breakpoint{"EPA02S", "BETA", -1.0},
+    Breakpoint{"EPA02S", "BETA", 1.0},
+    Breakpoint{"EPA02L", "BETA", -5.0},
+    Breakpoint{"EPA02L", "BETA", 5.0},
+}};
+
 }  // namespace f15::model::generated

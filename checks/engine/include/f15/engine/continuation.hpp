@@ -61,9 +61,11 @@ struct Branch {
 Vector solve_equilibrium(const Problem& p, Vector u, double lambda, const ContinuationSettings& s = {});
 
 // Continue from an equilibrium (u0 is first corrected at fixed lambda0). With initial_tangent the
-// branch starts along it (branch switching); otherwise along +/- d(lambda).
+// branch starts along it (branch switching; origin = the (u, lambda) of the branch point left
+// from, so that its turning point on this side branch is not reported again as an LP); otherwise
+// along +/- d(lambda).
 Branch continue_branch(const Problem& p, const Vector& u0, double lambda0, const ContinuationSettings& s,
-                       const Vector* initial_tangent = nullptr);
+                       const Vector* initial_tangent = nullptr, const Vector* origin = nullptr);
 
 struct ConvergenceError : std::runtime_error {
     using std::runtime_error::runtime_error;

@@ -1,0 +1,211 @@
+#include "f15/aircraft/run_file.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "f15/model/domain.hpp"
+
+namespace f15::aircraft {
+namespace {
+
+using nlohmann::json;
+
+class Reader {
+public:
+    explicit Reader(std::string source) : source_(std::move(source)) {}
+
+    [[noreturn]] void fail(const std::string& field, const std::string& what) const {
+        throw RunFileError(source_ + ": " + field + ": " + what);
+    }
+    const json& need(const json& obj, const std::string& key, const std::string& where) const {
+        if (!obj.contains(key)) fail(where + key, "missing");
+        return obj.at(key);
+    }
+    void only(const json& obj, std::initializer_list<const char*> keys, const std::string& where) const {
+        for (const auto& item : obj.items()) {
+            bool ok = false;
+            std::string allowed;
+            for (const char* k : keys) {
+                ok = ok || item.key() == k;
+                allowed += std::string(allowed.empty() ? "" : ", ") + k;
+            }
+            if (!ok) fail(where + item.key(), "unknown field (allowed: " + allowed + ")");
+        }
+    }
+    double number(const json& v, const std::string& field, double lo = -INFINITY, double hi = INFINITY) const {
+        if (!v.is_number()) fail(field, "must be a number");
+        const double x = v.get<double>();
+        if (!std::isfinite(x)) fail(field, "must be finite");
+        if (x < lo || x > hi) {
+            std::ostringstream os;
+            os << x << " is outside the allowed range [" << lo << ", " << hi << "]";
+            fail(field, os.str());
+        }
+        return x;
+    }
+    std::string string(const json& v, const std::string& field) const {
+        if (!v.is_string()) fail(field, "must be a string");
+        return v.get<std::string>();
+    }
+    template <class Vec>
+    Vec vector8(const json& v, const std::string& field) const {
+        if (!v.is_array() || v.size() != 8) fail(field, "must be an array of 8 numbers");
+        Vec out;
+        for (int i = 0; i < 8; ++i) out[i] = number(v[i], field + "[" + std::to_string(i) + "]");
+        return out;
+    }
+    const std::string& source() const { return source_; }
+
+private:
+    std::string source_;
+};
+
+}  // namespace
+
+int parameter_index(const std::string& name, const std::string& where) {
+    std::string allowed;
+    for (int i = 0; i < model::kParams; ++i) {
+        if (name == model::kParamNames[i]) return i;
+        allowed += std::string(allowed.empty() ? "" : ", ") + std::string(model::kParamNames[i]);
+    }
+    throw RunFileError(where + ": unknown parameter '" + name + "' (allowed: " + allowed + ")");
+}
+
+RunSpec parse_run(const json& doc, const std::string& source) {
+    const Reader r(source);
+    if (!doc.is_object()) r.fail("(top level)", "must be a JSON object");
+    r.only(doc, {"schema", "name", "description", "claims", "kind", "variant", "overrides", "start", "parameter",
+                 "range", "direction", "settings", "branch_switching", "max_branches"}, "");
+    RunSpec s;
+    s.source = source;
+    if (r.string(r.need(doc, "schema", ""), "schema") != "f15check-run/1") {
+        r.fail("schema", "must be \"f15check-run/1\"");
+    }
+    s.name = r.string(r.need(doc, "name", ""), "name");
+    if (doc.contains("description")) s.description = r.string(doc["description"], "description");
+    if (doc.contains("claims")) {
+        if (!doc["claims"].is_array()) r.fail("claims", "must be an array of claim ids");
+        for (std::size_t i = 0; i < doc["claims"].size(); ++i) {
+            s.claims.push_back(r.string(doc["claims"][i], "claims[" + std::to_string(i) + "]"));
+        }
+    }
+    const std::string kind = r.string(r.need(doc, "kind", ""), "kind");
+    if (kind != "equilibrium") r.fail("kind", "\"" + kind + "\" is not supported (allowed: equilibrium)");
+
+    if (doc.contains("variant")) s.variant_name = r.string(doc["variant"], "variant");
+    try {
+        s.variant = model::variant_by_name(s.variant_name);
+    } catch (const std::invalid_argument& e) {
+        r.fail("variant", e.what());
+    }
+    if (doc.contains("overrides")) {
+        if (!doc["overrides"].is_array()) r.fail("overrides", "must be an array");
+        for (std::size_t i = 0; i < doc["overrides"].size(); ++i) {
+            const std::string w = "overrides[" + std::to_string(i) + "]";
+            const json& o = doc["overrides"][i];
+            if (!o.is_object()) r.fail(w, "must be {\"ambiguity\": ..., \"source\": ...}");
+            try {
+                s.variant.use_candidate(r.string(r.need(o, "ambiguity", w + "."), w + ".ambiguity"),
+                                        r.string(r.need(o, "source", w + "."), w + ".source"));
+            } catch (const std::invalid_argument& e) {
+                r.fail(w, e.what());
+            }
+        }
+    }
+
+    const std::string pname = r.string(r.need(doc, "parameter", ""), "parameter");
+    s.parameter = parameter_index(pname, source + ": parameter");
+    // Continuing in total thrust is AUTO's ICP = 8: PAR(8) is split about PAR(4) - PAR(5).
+    if (s.parameter == model::kTotalThrustKlbf) s.variant.thrust = model::ThrustInput::total_thrust;
+
+    const json& range = r.need(doc, "range", "");
+    if (!range.is_array() || range.size() != 2) r.fail("range", "must be [min, max]");
+    s.range_min = r.number(range[0], "range[0]");
+    s.range_max = r.number(range[1], "range[1]");
+    if (!(s.range_min < s.range_max)) r.fail("range", "min must be below max");
+
+    const std::string dir = doc.contains("direction") ? r.string(doc["direction"], "direction") : "both";
+    if (dir == "both") s.direction = Direction::both;
+    else if (dir == "increasing") s.direction = Direction::increasing;
+    else if (dir == "decreasing") s.direction = Direction::decreasing;
+    else r.fail("direction", "\"" + dir + "\" is not allowed (allowed: both, increasing, decreasing)");
+
+    const json& start = r.need(doc, "start", "");
+    if (!start.is_object()) r.fail("start", "must be an object");
+    if (start.contains("trim")) {
+        r.only(start, {"trim"}, "start.");
+        const json& t = start["trim"];
+        r.only(t, {"speed_fps", "bank_deg", "params", "free_controls", "guess"}, "start.trim.");
+        TrimSpec trim;
+        trim.speed_fps = r.number(r.need(t, "speed_fps", "start.trim."), "start.trim.speed_fps", 1e-3, 2000.0);
+        if (t.contains("bank_deg")) trim.bank_deg = r.number(t["bank_deg"], "start.trim.bank_deg", -85.0, 85.0);
+        s.start_params = r.vector8<model::ParamVector>(r.need(t, "params", "start.trim."), "start.trim.params");
+        if (t.contains("free_controls")) {
+            if (!t["free_controls"].is_array()) r.fail("start.trim.free_controls", "must be an array of parameter names");
+            for (std::size_t i = 0; i < t["free_controls"].size(); ++i) {
+                const std::string w = "start.trim.free_controls[" + std::to_string(i) + "]";
+                trim.free_controls.push_back(parameter_index(r.string(t["free_controls"][i], w), source + ": " + w));
+            }
+        } else {
+            trim.free_controls = {model::kElevatorDeg};
+        }
+        if (t.contains("guess")) trim.guess = r.vector8<model::StateVector>(t["guess"], "start.trim.guess");
+        trim.guess[model::kSpeedKfps] = trim.speed_fps / 1000.0;
+        trim.guess[model::kPhiDeg] = trim.bank_deg;
+        s.trim = trim;
+    } else {
+        r.only(start, {"state", "params"}, "start.");
+        s.start_state = r.vector8<model::StateVector>(r.need(start, "state", "start."), "start.state");
+        s.start_params = r.vector8<model::ParamVector>(r.need(start, "params", "start."), "start.params");
+        try {
+            model::check_state(s.start_state, "start.state");
+        } catch (const model::DomainError& e) {
+            throw RunFileError(source + ": " + e.what());
+        }
+    }
+    const double p0 = s.start_params[s.parameter];
+    if (p0 < s.range_min || p0 > s.range_max) {
+        r.fail("range", "the start value " + std::to_string(p0) + " of " + pname + " lies outside the range");
+    }
+
+    auto& cs = s.settings;
+    cs.lambda_min = s.range_min;
+    cs.lambda_max = s.range_max;
+    cs.ds = 0.2;
+    cs.ds_max = 1.0;
+    cs.max_points = 3000;
+    if (doc.contains("settings")) {
+        const json& st = doc["settings"];
+        if (!st.is_object()) r.fail("settings", "must be an object");
+        r.only(st, {"ds", "ds_min", "ds_max", "max_points"}, "settings.");
+        if (st.contains("ds")) cs.ds = r.number(st["ds"], "settings.ds", 1e-9, 100.0);
+        if (st.contains("ds_min")) cs.ds_min = r.number(st["ds_min"], "settings.ds_min", 1e-14, 1.0);
+        if (st.contains("ds_max")) cs.ds_max = r.number(st["ds_max"], "settings.ds_max", 1e-9, 100.0);
+        if (st.contains("max_points")) cs.max_points = int(r.number(st["max_points"], "settings.max_points", 2, 1e6));
+        if (cs.ds_min > cs.ds || cs.ds > cs.ds_max) r.fail("settings", "need ds_min <= ds <= ds_max");
+    }
+    if (doc.contains("branch_switching")) {
+        if (!doc["branch_switching"].is_boolean()) r.fail("branch_switching", "must be true or false");
+        s.branch_switching = doc["branch_switching"].get<bool>();
+    }
+    if (doc.contains("max_branches")) s.max_branches = int(r.number(doc["max_branches"], "max_branches", 1, 100));
+    return s;
+}
+
+RunSpec read_run_file(const std::filesystem::path& path) {
+    std::ifstream in(path);
+    if (!in) throw RunFileError(path.string() + ": cannot be opened");
+    std::stringstream buf;
+    buf << in.rdbuf();
+    json doc;
+    try {
+        doc = json::parse(buf.str());
+    } catch (const json::exception& e) {
+        throw RunFileError(path.string() + ": not valid JSON: " + e.what());
+    }
+    return parse_run(doc, path.string());
+}
+
+}  // namespace f15::aircraft
