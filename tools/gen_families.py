@@ -348,9 +348,9 @@ def gen_fast(fams, spec):
             vbody.append("return std::numeric_limits<double>::quiet_NaN();")
             dbody.append("for (int i = 0; i < %d; ++i) d[i] = std::numeric_limits<double>::quiet_NaN();" % len(variables))
             dbody.append("return std::numeric_limits<double>::quiet_NaN();")
-        defs.append(f"inline double {name}(const double* c, [[maybe_unused]] const long double* C, {args}) {{")
+        defs.append(f"inline double {name}([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, {args}) {{")
         defs += ["    " + l for l in vbody] + ["}\n"]
-        defs.append(f"inline double {name}_d(const double* c, [[maybe_unused]] const long double* C, {args}, double* d) {{")
+        defs.append(f"inline double {name}_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, {args}, double* d) {{")
         defs += ["    " + l for l in dbody] + ["}\n"]
 
     # Numeric rejected candidates of the ambiguity table that replace exactly one tagged literal.

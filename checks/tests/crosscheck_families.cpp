@@ -1,1 +1,479 @@
+// Cross-check of every coefficient family: the reference form (long double) and the fast form
+// (double results, Horner, some pieces in long double, with partials) against the 50-digit
+// evaluation straight from the spec JSON. Points: every printed breakpoint with its 3 neighbouring
+// doubles either side, plus 2000 deterministic pseudo-random points per family over the model's
+// range (alpha -20..90 deg, beta -30..30 deg, elevator -30..15 deg, rudder and aileron +/-30 deg).
+// The error bound of each point scales with that evaluation's own abs_sum (sum of |terms|), i.e.
+// relative error times condition number. abs_sum does not count the rounding of a shift such as
+// 0.52359903 (no binary format holds it), which is why CFYR and CFYP show the largest err/abs_sum.
 #include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "f15/model/variant.hpp"
+#include "f15/reference/model.hpp"
+#include "f15/spec_eval/spec_eval.hpp"
+#include "generated_families.hpp"
+
+namespace {
+
+namespace ref = f15::reference;
+namespace gen = f15::model::generated;
+using f15::spec_eval::Breakpoint;
+using f15::spec_eval::FamilyValue;
+using f15::spec_eval::Real;
+using f15::spec_eval::SpecEvaluator;
+
+// Long double u = 5.4e-20 times ~20 roundings of a degree-10 term sum is ~1.1e-18; 1e-15 leaves 1000x.
+constexpr double kReferenceTolerance = 1e-15;
+// Double u = 1.1e-16 times the same ~20 roundings of a degree-10 Horner is ~2.2e-15; 1e-12 leaves 450x.
+constexpr double kFastTolerance = 1e-12;
+// Partials: fast Horner derivative errs ~2e-15 x its abs_sum, the 50-digit difference ~1e-30; 1e-9 as briefed.
+constexpr double kPartialTolerance = 1e-9;
+// Central-difference step in 50 digits: truncation h^2 f'''/6 ~ 1e-40, cancellation 1e-50/h ~ 1e-30.
+const Real kDifferenceStep("1e-20");
+
+constexpr int kRandomPoints = 2000;          // per family, on top of the breakpoint points
+constexpr int kUlpsAroundBreakpoint = 3;     // the breakpoint's double and 3 doubles either side
+constexpr int kBasesPerBreakpointPoint = 5;  // other variables drawn this many times (2-D families)
+constexpr std::uint64_t kSeed = 0x0F15B1990ULL;
+constexpr double kDegrad = 57.29577951;      // the listing's DEGRAD: deg -> rad as the model does
+
+using Args = std::vector<double>;
+using ReferenceFn = std::function<long double(const Args&)>;
+// The fast form's literal tables: c in double, C in long double (its ill-conditioned pieces run
+// Horner in long double; see model/src/generated_families.hpp).
+struct Tables {
+    const double* c;
+    const long double* C;
+};
+using FastFn = std::function<double(const Tables&, const Args&)>;
+using FastPartialFn = std::function<double(const Tables&, const Args&, double*)>;
+using Sampler = std::function<Args(std::mt19937_64&)>;
+
+// Wrappers of the forms' functions by arity (reference: templates taking const T&).
+using L = long double;
+ReferenceFn reference(L (*f)(const L&)) { return [f](const Args& a) { return f(a[0]); }; }
+ReferenceFn reference(L (*f)(const L&, const L&)) { return [f](const Args& a) { return f(a[0], a[1]); }; }
+ReferenceFn reference(L (*f)(const L&, const L&, const L&)) {
+    return [f](const Args& a) { return f(a[0], a[1], a[2]); };
+}
+ReferenceFn reference(L (*f)(const L&, const L&, const L&, const L&)) {
+    return [f](const Args& a) { return f(a[0], a[1], a[2], a[3]); };
+}
+
+struct FastForm {
+    FastFn value;
+    FastPartialFn partial;
+};
+using D = const double*;
+using LD = const long double*;
+FastForm fast(double (*v)(D, LD, double), double (*d)(D, LD, double, double*)) {
+    return {[v](const Tables& t, const Args& a) { return v(t.c, t.C, a[0]); },
+            [d](const Tables& t, const Args& a, double* out) { return d(t.c, t.C, a[0], out); }};
+}
+FastForm fast(double (*v)(D, LD, double, double), double (*d)(D, LD, double, double, double*)) {
+    return {[v](const Tables& t, const Args& a) { return v(t.c, t.C, a[0], a[1]); },
+            [d](const Tables& t, const Args& a, double* out) { return d(t.c, t.C, a[0], a[1], out); }};
+}
+FastForm fast(double (*v)(D, LD, double, double, double), double (*d)(D, LD, double, double, double, double*)) {
+    return {[v](const Tables& t, const Args& a) { return v(t.c, t.C, a[0], a[1], a[2]); },
+            [d](const Tables& t, const Args& a, double* out) { return d(t.c, t.C, a[0], a[1], a[2], out); }};
+}
+FastForm fast(double (*v)(D, LD, double, double, double, double),
+              double (*d)(D, LD, double, double, double, double, double*)) {
+    return {[v](const Tables& t, const Args& a) { return v(t.c, t.C, a[0], a[1], a[2], a[3]); },
+            [d](const Tables& t, const Args& a, double* out) { return d(t.c, t.C, a[0], a[1], a[2], a[3], out); }};
+}
+
+struct FamilyForms {
+    ReferenceFn reference;
+    FastForm fast;  // empty for the special constructs: the fast form keeps CFX, CMMQ_NEW, CYRB,
+                    // CNRB and CL private to fast_model.cpp, so only the reference is reachable here
+};
+
+#define F15_GENERIC(NAME) {#NAME, {reference(&ref::NAME<L>), fast(&gen::NAME, &gen::NAME##_d)}}
+const std::map<std::string, FamilyForms>& forms() {
+    static const std::map<std::string, FamilyForms> table = {
+        F15_GENERIC(CFZ1),  F15_GENERIC(CFX1),     F15_GENERIC(CFX2),   F15_GENERIC(CFY1),  F15_GENERIC(CFYP),
+        F15_GENERIC(CFYR),  F15_GENERIC(CYDAD),    F15_GENERIC(CYDRD),  F15_GENERIC(CYDTD), F15_GENERIC(CML1),
+        F15_GENERIC(CMLP),  F15_GENERIC(CMLR),     F15_GENERIC(CLDAD),  F15_GENERIC(CLDRD), F15_GENERIC(CLDTD),
+        F15_GENERIC(DCLB),  F15_GENERIC(CMM1),     F15_GENERIC(CMMQ_OLD), F15_GENERIC(CMN1), F15_GENERIC(CNDRD),
+        F15_GENERIC(CNDAD), F15_GENERIC(CMNP),     F15_GENERIC(CMNR),   F15_GENERIC(CNDTD), F15_GENERIC(EPA02S),
+        F15_GENERIC(EPA02L),
+        {"CL", {reference(&ref::CL_ARTIFACT<L>), {}}},
+        {"CFX", {reference(&ref::CFX<L>), {}}},
+        {"CMMQ_NEW", {reference(&ref::CMMQ_NEW<L>), {}}},
+        {"CYRB", {reference(&ref::CYRB<L>), {}}},
+        {"CNRB", {reference(&ref::CNRB<L>), {}}},
+    };
+    return table;
+}
+#undef F15_GENERIC
+
+const SpecEvaluator& spec() {
+    static const SpecEvaluator evaluator;
+    return evaluator;
+}
+
+const Tables& slots() {
+    static const f15::model::ModelVariant variant;
+    static const Tables tables{variant.slots.data(), variant.slots_long.data()};
+    return tables;
+}
+
+// ------------------------------------------------------------------------------------------------
+// Sampling, in each variable's own units (spec section 2).
+// ------------------------------------------------------------------------------------------------
+struct Range {
+    double lo, hi;
+};
+
+Range range_of(const std::string& var) {
+    if (var == "RAL") return {-20.0 / kDegrad, 90.0 / kDegrad};       // alpha, rad (signed)
+    if (var == "A") return {-20.0, 90.0};                             // alpha, deg (CMMQ_NEW)
+    if (var == "RBETA") return {-30.0 / kDegrad, 30.0 / kDegrad};     // beta, rad (signed)
+    if (var == "RABET") return {0.0, 30.0 / kDegrad};                 // |beta|, rad
+    if (var == "BETA") return {-30.0, 30.0};                          // beta, deg (EPA02S/L)
+    if (var == "DELESR") return {-30.0 / kDegrad, 15.0 / kDegrad};    // elevator, rad (signed)
+    if (var == "RARUD") return {0.0, 30.0 / kDegrad};                 // |rudder|, rad
+    if (var == "DAILA") return {0.0, 30.0};                           // |aileron|, deg
+    if (var == "CL") return {-0.03, 0.04};                            // CFZ1/57.29578 over the range
+    if (var == "CFZ1") return {-0.03 * 57.29578, 0.04 * 57.29578};    // argument of the CL artifact
+    FAIL("no sampling range for variable " << var);
+    return {0, 0};
+}
+
+// Drawn from the raw 64-bit stream (not std::*_distribution, whose algorithms differ between
+// standard libraries), so the points are the same everywhere.
+double uniform(std::mt19937_64& rng, double lo, double hi) {
+    return lo + (hi - lo) * (static_cast<double>(rng() >> 11) * 0x1.0p-53);
+}
+bool coin(std::mt19937_64& rng) { return (rng() >> 63) != 0; }
+std::size_t pick(std::mt19937_64& rng, std::size_t n) { return static_cast<std::size_t>(rng() % n); }
+
+// FNV-1a of the family name: a per-family seed offset independent of the standard library.
+std::uint64_t name_hash(const std::string& s) {
+    std::uint64_t h = 0xcbf29ce484222325ULL;
+    for (unsigned char c : s) h = (h ^ c) * 0x100000001b3ULL;
+    return h;
+}
+
+// Breakpoints of one variable of a family, as doubles, inside that variable's range.
+std::vector<double> breakpoints_in_range(const std::string& family, const std::string& var) {
+    std::vector<double> out;
+    const Range r = range_of(var);
+    for (const Breakpoint& b : spec().breakpoint_list(family)) {
+        const double x = b.value.convert_to<double>();
+        if (b.variable == var && x > r.lo && x < r.hi) out.push_back(x);
+    }
+    return out;
+}
+
+// Half the points uniform over the range; half uniform within a randomly chosen segment between
+// breakpoints, so that narrow pieces (CFYR over -4..0 deg, EPA02S over +/-1 deg) get their share.
+Sampler default_sampler(const std::string& family) {
+    const std::vector<std::string> vars = spec().variables(family);
+    std::vector<std::vector<double>> edges;
+    for (const std::string& v : vars) {
+        std::vector<double> e = breakpoints_in_range(family, v);
+        e.insert(e.begin(), range_of(v).lo);
+        e.push_back(range_of(v).hi);
+        edges.push_back(std::move(e));
+    }
+    return [vars, edges](std::mt19937_64& rng) {
+        const bool stratified = coin(rng);
+        Args a;
+        for (std::size_t i = 0; i < vars.size(); ++i) {
+            const auto& e = edges[i];
+            if (stratified && e.size() > 2) {
+                const std::size_t s = pick(rng, e.size() - 1);
+                a.push_back(uniform(rng, e[s], e[s + 1]));
+            } else {
+                a.push_back(uniform(rng, e.front(), e.back()));
+            }
+        }
+        return a;
+    };
+}
+
+// CYRB, CNRB: half the points inside the guards (where the bump is not 0), half over the range.
+Sampler bump_sampler(const std::string& family) {
+    const std::vector<std::string> vars = spec().variables(family);
+    std::vector<Range> inside;
+    for (const std::string& v : vars) {
+        const std::vector<double> g = breakpoints_in_range(family, v);
+        Range r = range_of(v);
+        if (g.size() == 1) r.lo = g[0];  // alpha: no upper guard
+        if (g.size() == 2) r = {g[0], g[1]};
+        inside.push_back(r);
+    }
+    return [vars, inside](std::mt19937_64& rng) {
+        const bool in = coin(rng);
+        Args a;
+        for (std::size_t i = 0; i < vars.size(); ++i) {
+            const Range r = in ? inside[i] : range_of(vars[i]);
+            a.push_back(uniform(rng, r.lo, r.hi));
+        }
+        return a;
+    };
+}
+
+// CFX: alpha concentrated around the 20-30 deg blend; the two drag values are the spec's own
+// CFX1(CL(CFZ1)) and CFX2 at a random elevator, rounded to double (all forms get the same inputs).
+Sampler cfx_sampler() {
+    return [](std::mt19937_64& rng) {
+        const double ral = coin(rng) ? uniform(rng, 18.0 / kDegrad, 32.0 / kDegrad)
+                               : uniform(rng, range_of("RAL").lo, range_of("RAL").hi);
+        const Range de = range_of("DELESR");
+        const Real delesr = uniform(rng, de.lo, de.hi);
+        const Real cfz1 = spec().family("CFZ1", std::vector<Real>{Real(ral), delesr}).value;
+        const Real cl = spec().family("CL", std::vector<Real>{cfz1}).value;
+        const double cfx1 = spec().family("CFX1", std::vector<Real>{cl}).value.convert_to<double>();
+        const double cfx2 = spec().family("CFX2", std::vector<Real>{Real(ral), delesr}).value.convert_to<double>();
+        return Args{ral, cfx1, cfx2};
+    };
+}
+
+Sampler sampler_for(const std::string& family) {
+    if (family == "CFX") return cfx_sampler();
+    if (family == "CYRB" || family == "CNRB") return bump_sampler(family);
+    return default_sampler(family);
+}
+
+// The double nearest a breakpoint: strtod of the printed decimal (correctly rounded), else the
+// 50-digit value converted (the +/-3 ulp neighbours cover any conversion slack).
+double breakpoint_double(const Breakpoint& b) {
+    const bool decimal = b.text.find('/') == std::string::npos;
+    return decimal ? std::strtod(b.text.c_str(), nullptr) : b.value.convert_to<double>();
+}
+
+double step_ulps(double x, int k) {
+    const double dir = k < 0 ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
+    for (int i = 0; i < std::abs(k); ++i) x = std::nextafter(x, dir);
+    return x;
+}
+
+struct Point {
+    Args args;
+    FamilyValue exact;
+    bool breakpoint;  // at a breakpoint or one of its neighbouring doubles
+};
+
+std::vector<Real> to_real(const Args& a) { return {a.begin(), a.end()}; }
+
+// All points of a family with their 50-digit values, built once and shared by the test cases.
+const std::vector<Point>& points(const std::string& family) {
+    static std::map<std::string, std::vector<Point>> cache;
+    auto it = cache.find(family);
+    if (it != cache.end()) return it->second;
+    std::vector<Point> pts;
+    std::mt19937_64 rng(kSeed ^ name_hash(family));
+    const Sampler draw = sampler_for(family);
+    const std::vector<std::string>& vars = spec().variables(family);
+    for (const Breakpoint& b : spec().breakpoint_list(family)) {
+        const std::size_t index = std::find(vars.begin(), vars.end(), b.variable) - vars.begin();
+        const double centre = breakpoint_double(b);
+        for (int k = -kUlpsAroundBreakpoint; k <= kUlpsAroundBreakpoint; ++k) {
+            const int bases = vars.size() == 1 ? 1 : kBasesPerBreakpointPoint;
+            for (int n = 0; n < bases; ++n) {
+                Args a = draw(rng);
+                a[index] = step_ulps(centre, k);
+                pts.push_back({a, {}, true});
+            }
+        }
+    }
+    for (int n = 0; n < kRandomPoints; ++n) pts.push_back({draw(rng), {}, false});
+    for (Point& p : pts) p.exact = spec().family(family, to_real(p.args));
+    return cache.emplace(family, std::move(pts)).first->second;
+}
+
+std::string describe(const std::string& family, const Args& a) {
+    std::ostringstream s;
+    s << family << "(";
+    const auto& vars = spec().variables(family);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        s << (i ? ", " : "") << vars[i] << " = " << std::setprecision(17) << a[i];
+    }
+    s << ")";
+    return s.str();
+}
+
+// ------------------------------------------------------------------------------------------------
+// Error statistics of one form over one family.
+// ------------------------------------------------------------------------------------------------
+struct ErrorStats {
+    int points = 0, failures = 0;
+    double worst_relative = 0;  // |form - exact| / |exact| over points with exact != 0
+    double worst_scaled = 0;    // |form - exact| / abs_sum
+    double max_condition = 0;   // abs_sum / |exact|
+    std::string first_failure;
+
+    void add(const std::string& family, const Point& p, const Real& form, double tolerance,
+             const std::string& what = "value") {
+        ++points;
+        const Real err = abs(form - p.exact.value);
+        if (p.exact.value != 0) {
+            worst_relative = std::max(worst_relative, (err / abs(p.exact.value)).convert_to<double>());
+            max_condition = std::max(max_condition, (p.exact.abs_sum / abs(p.exact.value)).convert_to<double>());
+        }
+        if (p.exact.abs_sum > 0) worst_scaled = std::max(worst_scaled, (err / p.exact.abs_sum).convert_to<double>());
+        if (err > tolerance * p.exact.abs_sum) {
+            if (failures++ == 0) {
+                std::ostringstream s;
+                s << describe(family, p.args) << " " << what << ": form " << std::setprecision(20) << form.convert_to<long double>()
+                  << ", spec " << p.exact.value.str(25) << ", |error| " << err.str(3) << " > " << tolerance
+                  << " * abs_sum " << p.exact.abs_sum.str(6);
+                first_failure = s.str();
+            }
+        }
+    }
+};
+
+void print_table(const std::string& title, const std::vector<std::pair<std::string, ErrorStats>>& rows) {
+    std::cout << "\n" << title << "\n"
+              << std::left << std::setw(10) << "family" << std::right << std::setw(7) << "points" << std::setw(12)
+              << "max cond" << std::setw(14) << "worst rel" << std::setw(16) << "worst err/abs" << "\n";
+    for (const auto& [name, s] : rows) {
+        std::cout << std::left << std::setw(10) << name << std::right << std::setw(7) << s.points << std::scientific
+                  << std::setprecision(2) << std::setw(12) << s.max_condition << std::setw(14) << s.worst_relative
+                  << std::setw(16) << s.worst_scaled << std::defaultfloat << "\n";
+    }
+    std::cout << std::flush;
+}
+
+enum class Which { breakpoints, random };
+
+bool selected(const Point& p, Which which) { return p.breakpoint == (which == Which::breakpoints); }
+
+void check_reference(Which which, const std::string& title) {
+    std::vector<std::pair<std::string, ErrorStats>> rows;
+    for (const std::string& family : spec().all_names()) {
+        const FamilyForms& f = forms().at(family);
+        ErrorStats stats;
+        for (const Point& p : points(family)) {
+            if (!selected(p, which)) continue;
+            stats.add(family, p, Real(f.reference(p.args)), kReferenceTolerance);
+        }
+        INFO(stats.first_failure);
+        CHECK(stats.failures == 0);
+        if (which == Which::random) CHECK(stats.points >= kRandomPoints);
+        rows.emplace_back(family, stats);
+    }
+    print_table(title, rows);
+}
+
+void check_fast(Which which, const std::string& title) {
+    std::vector<std::pair<std::string, ErrorStats>> rows;
+    for (const std::string& family : spec().family_names()) {
+        const FamilyForms& f = forms().at(family);
+        ErrorStats stats;
+        for (const Point& p : points(family)) {
+            if (!selected(p, which)) continue;
+            stats.add(family, p, Real(f.fast.value(slots(), p.args)), kFastTolerance);
+        }
+        INFO(stats.first_failure);
+        CHECK(stats.failures == 0);
+        if (which == Which::random) CHECK(stats.points >= kRandomPoints);
+        rows.emplace_back(family, stats);
+    }
+    print_table(title, rows);
+}
+
+}  // namespace
+
+TEST_CASE("every family of the spec has a 50-digit evaluation and a reference form", "[crosscheck][families]") {
+    // The spec's polynomial and piecewise families, EPA02S/L and the special constructs.
+    std::vector<std::string> expected = spec().all_names();
+    std::vector<std::string> tested;
+    for (const auto& [name, f] : forms()) tested.push_back(name);
+    std::sort(expected.begin(), expected.end());
+    CHECK(tested == expected);
+    CHECK(spec().family_names().size() == 26);  // 24 polynomial families + EPA02S + EPA02L
+    CHECK(spec().special_names().size() == 5);  // CL, CFX, CMMQ_NEW, CYRB, CNRB
+    for (const std::string& name : spec().family_names()) {
+        INFO(name);
+        CHECK(static_cast<bool>(forms().at(name).fast.value));  // every generic family has a fast form
+    }
+}
+
+TEST_CASE("the spec's intervals partition each variable exactly at every printed breakpoint",
+          "[crosscheck][families]") {
+    // At the exact 50-digit breakpoint exactly one piece must hold (the evaluator throws on a gap
+    // or an overlap); the random and neighbouring points only ever test doubles.
+    for (const std::string& family : spec().all_names()) {
+        const auto& vars = spec().variables(family);
+        for (const Breakpoint& b : spec().breakpoint_list(family)) {
+            INFO(family << " at " << b.variable << " = " << b.text);
+            std::vector<Real> args(vars.size(), Real(0));
+            args[std::find(vars.begin(), vars.end(), b.variable) - vars.begin()] = b.value;
+            CHECK_NOTHROW(spec().family(family, args));
+        }
+    }
+}
+
+TEST_CASE("reference form (long double) matches the 50-digit spec at every breakpoint and its neighbouring doubles",
+          "[crosscheck][families][reference]") {
+    check_reference(Which::breakpoints,
+                    "[crosscheck] reference form (long double) vs 50-digit spec: breakpoints +/- 3 ulps");
+}
+
+TEST_CASE("reference form (long double) matches the 50-digit spec at 2000 random points per family",
+          "[crosscheck][families][reference]") {
+    check_reference(Which::random, "[crosscheck] reference form (long double) vs 50-digit spec: random points");
+}
+
+TEST_CASE("fast form (double) matches the 50-digit spec at every breakpoint and its neighbouring doubles",
+          "[crosscheck][families][fast]") {
+    check_fast(Which::breakpoints, "[crosscheck] fast form (double) vs 50-digit spec: breakpoints +/- 3 ulps");
+}
+
+TEST_CASE("fast form (double) matches the 50-digit spec at 2000 random points per family",
+          "[crosscheck][families][fast]") {
+    check_fast(Which::random, "[crosscheck] fast form (double) vs 50-digit spec: random points");
+}
+
+TEST_CASE("fast form partials match 50-digit central differences away from breakpoints",
+          "[crosscheck][families][fast][partials]") {
+    std::vector<std::pair<std::string, ErrorStats>> rows;
+    for (const std::string& family : spec().family_names()) {
+        const FamilyForms& f = forms().at(family);
+        const std::size_t n = spec().variables(family).size();
+        ErrorStats stats;
+        int skipped = 0;
+        for (const Point& p : points(family)) {
+            std::vector<double> d(n, std::numeric_limits<double>::quiet_NaN());
+            const double value = f.fast.partial(slots(), p.args, d.data());
+            // The value returned beside the partials is the fast value itself.
+            CHECK(value == f.fast.value(slots(), p.args));
+            for (std::size_t j = 0; j < n; ++j) {
+                const auto exact = spec().partial(family, to_real(p.args), j, kDifferenceStep);
+                if (!exact) {  // the difference stencil straddles a breakpoint
+                    ++skipped;
+                    continue;
+                }
+                const Point dp{p.args, *exact, p.breakpoint};
+                stats.add(family, dp, Real(d[j]), kPartialTolerance, "d/d" + spec().variables(family)[j]);
+            }
+        }
+        INFO(stats.first_failure);
+        CHECK(stats.failures == 0);
+        CHECK(stats.points >= kRandomPoints);
+        rows.emplace_back(family + (skipped ? "*" : ""), stats);
+    }
+    print_table("[crosscheck] fast form partials vs 50-digit central differences (* = points at a breakpoint "
+                "skipped); columns refer to the derivative",
+                rows);
+}

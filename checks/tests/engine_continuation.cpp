@@ -151,3 +151,37 @@ TEST_CASE("CSTR (AUTO demo ab): both folds at their closed-form locations", "[en
     // And every point lies on the closed-form equilibrium curve.
     for (const auto& pt : b.points) CHECK(pt.lambda == Approx(cstr.D_of(pt.u[0])).epsilon(1e-9));
 }
+
+namespace {
+// f = l - g(u) with g piecewise linear: slope +1 below u = 1, -0.5 above. The branch l = g(u)
+// turns at the corner and loses stability there without any smooth fold: an NS-fit point.
+class CornerProblem : public engine::Problem {
+public:
+    int dimension() const override { return 1; }
+    static double slope(double u) { return u < 1.0 ? 1.0 : -0.5; }
+    static double g(double u) { return u < 1.0 ? u : 1.0 - 0.5 * (u - 1.0); }
+    engine::Vector f(const engine::Vector& u, double l) const override { return engine::Vector::Constant(1, l - g(u[0])); }
+    void jacobians(const engine::Vector& u, double l, engine::Vector& f, engine::Matrix& fu, engine::Vector& fl) const override {
+        f = this->f(u, l);
+        fu = engine::Matrix::Constant(1, 1, -slope(u[0]));
+        fl = engine::Vector::Constant(1, 1.0);
+    }
+    std::uint64_t smooth_piece(const engine::Vector& u, double) const override { return u[0] >= 1.0 ? 1 : 0; }
+};
+}  // namespace
+
+TEST_CASE("a change of stability at a breakpoint is NS-fit, not LP", "[engine][nonsmooth]") {
+    const CornerProblem p;
+    engine::ContinuationSettings s;
+    s.lambda_min = -1.0;
+    s.lambda_max = 2.0;
+    s.ds = 0.13;
+    s.max_points = 100;
+    const auto b = engine::continue_branch(p, engine::Vector::Constant(1, 0.0), 0.0, s);
+    const auto ns = of_type(b, PointType::NS_fit);
+    REQUIRE(ns.size() == 1);
+    CHECK(ns[0].lambda == Approx(1.0).margin(1e-9));
+    CHECK(ns[0].unstable_before == 0);
+    CHECK(ns[0].unstable_after == 1);
+    CHECK(of_type(b, PointType::LP).empty());
+}

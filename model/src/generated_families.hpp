@@ -11,7 +11,7 @@
 
 namespace f15::model::generated {
 
-inline double CFZ1(const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR) {
+inline double CFZ1([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR) {
     [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
     const double h0 = static_cast<double>(C[0] + xl*(C[1] + xl*(C[2] + xl*(C[3] + xl*(C[4])))));
     const double h1 = static_cast<double>(C[5]);
@@ -19,7 +19,7 @@ inline double CFZ1(const double* c, [[maybe_unused]] const long double* C, doubl
     return h0 + h1*DELESR + h2*DELESR*DELESR;
 }
 
-inline double CFZ1_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR, double* d) {
+inline double CFZ1_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR, double* d) {
     [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
     [[maybe_unused]] const double x = static_cast<double>(xl);
     const double h0 = static_cast<double>(C[0] + xl*(C[1] + xl*(C[2] + xl*(C[3] + xl*(C[4])))));
@@ -31,13 +31,13 @@ inline double CFZ1_d(const double* c, [[maybe_unused]] const long double* C, dou
     return h0 + h1*DELESR + h2*DELESR*DELESR;
 }
 
-inline double CFX1(const double* c, [[maybe_unused]] const long double* C, double CL) {
+inline double CFX1([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double CL) {
     [[maybe_unused]] const long double xl = static_cast<long double>(CL);
     const double h0 = static_cast<double>(C[7] + xl*(C[8] + xl*(C[9] + xl*(C[10] + xl*(C[11])))));
     return h0;
 }
 
-inline double CFX1_d(const double* c, [[maybe_unused]] const long double* C, double CL, double* d) {
+inline double CFX1_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double CL, double* d) {
     [[maybe_unused]] const long double xl = static_cast<long double>(CL);
     [[maybe_unused]] const double x = static_cast<double>(xl);
     const double h0 = static_cast<double>(C[7] + xl*(C[8] + xl*(C[9] + xl*(C[10] + xl*(C[11])))));
@@ -46,7 +46,7 @@ inline double CFX1_d(const double* c, [[maybe_unused]] const long double* C, dou
     return h0;
 }
 
-inline double CFX2(const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR) {
+inline double CFX2([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR) {
     [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
     const double h0 = static_cast<double>((C[12] + C[19]) + xl*(C[13] + xl*(C[14] + xl*(C[15] + xl*(C[16])))));
     const double h1 = static_cast<double>(C[17]);
@@ -54,7 +54,7 @@ inline double CFX2(const double* c, [[maybe_unused]] const long double* C, doubl
     return h0 + h1*DELESR + h2*DELESR*DELESR;
 }
 
-inline double CFX2_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR, double* d) {
+inline double CFX2_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR, double* d) {
     [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
     [[maybe_unused]] const double x = static_cast<double>(xl);
     const double h0 = static_cast<double>((C[12] + C[19]) + xl*(C[13] + xl*(C[14] + xl*(C[15] + xl*(C[16])))));
@@ -66,7 +66,7 @@ inline double CFX2_d(const double* c, [[maybe_unused]] const long double* C, dou
     return h0 + h1*DELESR + h2*DELESR*DELESR;
 }
 
-inline double CFY1(const double* c, [[maybe_unused]] const long double* C, double RAL, double RABET, double DELESR) {
+inline double CFY1([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double RABET, double DELESR) {
     [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
     const double h0 = static_cast<double>(C[20] + xl*(C[21] + xl*(C[22] + xl*(C[23] + xl*(C[24] + xl*(C[25] + xl*(C[26])))))));
     const double h1 = static_cast<double>(C[32] + xl*(C[30]));
@@ -76,7 +76,7 @@ inline double CFY1(const double* c, [[maybe_unused]] const long double* C, doubl
     return h0 + h1*DELESR + h2*RABET + h3*RABET*DELESR + h4*RABET*RABET;
 }
 
-inline double CFY1_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double RABET, double DELESR, double* d) {
+inline double CFY1_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double RABET, double DELESR, double* d) {
     [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
     [[maybe_unused]] const double x = static_cast<double>(xl);
     const double h0 = static_cast<double>(C[20] + xl*(C[21] + xl*(C[22] + xl*(C[23] + xl*(C[24] + xl*(C[25] + xl*(C[26])))))));
@@ -93,7 +93,7 @@ inline double CFY1_d(const double* c, [[maybe_unused]] const long double* C, dou
     return h0 + h1*DELESR + h2*RABET + h3*RABET*DELESR + h4*RABET*RABET;
 }
 
-inline double CFYP(const double* c, [[maybe_unused]] const long double* C, double RAL) {
+inline double CFYP([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL) {
     if ((RAL <= 0.52359998)) {  // listing: RAL .LT. .52359998
         [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
         const double h0 = static_cast<double>(C[33] + xl*(C[34] + xl*(C[35] + xl*(C[36] + xl*(C[37] + xl*(C[38] + xl*(C[39] + xl*(C[40] + xl*(C[41] + xl*(C[42]))))))))));
@@ -112,7 +112,7 @@ inline double CFYP(const double* c, [[maybe_unused]] const long double* C, doubl
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CFYP_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double* d) {
+inline double CFYP_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double* d) {
     if ((RAL <= 0.52359998)) {
         [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
         [[maybe_unused]] const double x = static_cast<double>(xl);
@@ -138,7 +138,7 @@ inline double CFYP_d(const double* c, [[maybe_unused]] const long double* C, dou
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CFYR(const double* c, [[maybe_unused]] const long double* C, double RAL) {
+inline double CFYR([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL) {
     if ((RAL < -0.06981)) {  // listing: RAL .LT. -0.06981
         [[maybe_unused]] const double x = RAL;
         const double h0 = c[48];
@@ -167,7 +167,7 @@ inline double CFYR(const double* c, [[maybe_unused]] const long double* C, doubl
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CFYR_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double* d) {
+inline double CFYR_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double* d) {
     if ((RAL < -0.06981)) {
         [[maybe_unused]] const double x = RAL;
         const double h0 = c[48];
@@ -206,7 +206,7 @@ inline double CFYR_d(const double* c, [[maybe_unused]] const long double* C, dou
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CYDAD(const double* c, [[maybe_unused]] const long double* C, double RAL) {
+inline double CYDAD([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL) {
     if ((RAL <= 0.55851)) {  // listing: RAL .LT. 0.55851
         [[maybe_unused]] const double x = RAL;
         const double h0 = c[65] + x*(c[66] + x*(c[67] + x*(c[68] + x*(c[69] + x*(c[70] + x*(c[71] + x*(c[72] + x*(c[73]))))))));
@@ -225,7 +225,7 @@ inline double CYDAD(const double* c, [[maybe_unused]] const long double* C, doub
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CYDAD_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double* d) {
+inline double CYDAD_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double* d) {
     if ((RAL <= 0.55851)) {
         [[maybe_unused]] const double x = RAL;
         const double h0 = c[65] + x*(c[66] + x*(c[67] + x*(c[68] + x*(c[69] + x*(c[70] + x*(c[71] + x*(c[72] + x*(c[73]))))))));
@@ -252,7 +252,7 @@ inline double CYDAD_d(const double* c, [[maybe_unused]] const long double* C, do
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CYDRD(const double* c, [[maybe_unused]] const long double* C, double RAL, double RARUD) {
+inline double CYDRD([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double RARUD) {
     [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
     const double h0 = static_cast<double>(C[86] + xl*(C[87] + xl*(C[88] + xl*(C[89] + xl*(C[90] + xl*(C[91] + xl*(C[92] + xl*(C[93]))))))));
     const double h1 = static_cast<double>(C[95] + xl*(C[94]));
@@ -261,7 +261,7 @@ inline double CYDRD(const double* c, [[maybe_unused]] const long double* C, doub
     return h0 + h1*RARUD + h2*RARUD*RARUD + h3*RARUD*RARUD*RARUD;
 }
 
-inline double CYDRD_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double RARUD, double* d) {
+inline double CYDRD_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double RARUD, double* d) {
     [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
     [[maybe_unused]] const double x = static_cast<double>(xl);
     const double h0 = static_cast<double>(C[86] + xl*(C[87] + xl*(C[88] + xl*(C[89] + xl*(C[90] + xl*(C[91] + xl*(C[92] + xl*(C[93]))))))));
@@ -275,7 +275,7 @@ inline double CYDRD_d(const double* c, [[maybe_unused]] const long double* C, do
     return h0 + h1*RARUD + h2*RARUD*RARUD + h3*RARUD*RARUD*RARUD;
 }
 
-inline double CYDTD(const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR) {
+inline double CYDTD([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR) {
     [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
     const double h0 = static_cast<double>(C[98] + xl*(C[99] + xl*(C[100] + xl*(C[101] + xl*(C[102] + xl*(C[103] + xl*(C[104] + xl*(C[105] + xl*(C[106])))))))));
     const double h1 = static_cast<double>(C[112] + xl*(xl*(C[110] + xl*(C[107]))));
@@ -286,7 +286,7 @@ inline double CYDTD(const double* c, [[maybe_unused]] const long double* C, doub
     return h0 + h1*DELESR + h2*DELESR*DELESR + h3*DELESR*DELESR*DELESR + h4*DELESR*DELESR*DELESR*DELESR + h5*DELESR*DELESR*DELESR*DELESR*DELESR;
 }
 
-inline double CYDTD_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR, double* d) {
+inline double CYDTD_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR, double* d) {
     [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
     [[maybe_unused]] const double x = static_cast<double>(xl);
     const double h0 = static_cast<double>(C[98] + xl*(C[99] + xl*(C[100] + xl*(C[101] + xl*(C[102] + xl*(C[103] + xl*(C[104] + xl*(C[105] + xl*(C[106])))))))));
@@ -304,7 +304,7 @@ inline double CYDTD_d(const double* c, [[maybe_unused]] const long double* C, do
     return h0 + h1*DELESR + h2*DELESR*DELESR + h3*DELESR*DELESR*DELESR + h4*DELESR*DELESR*DELESR*DELESR + h5*DELESR*DELESR*DELESR*DELESR*DELESR;
 }
 
-inline double CML1(const double* c, [[maybe_unused]] const long double* C, double RAL, double RABET) {
+inline double CML1([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double RABET) {
     [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
     const double h0 = static_cast<double>(C[117] + xl*(C[118] + xl*(C[119] + xl*(C[120] + xl*(C[121] + xl*(C[122] + xl*(C[123] + xl*(C[124]))))))));
     const double h1 = static_cast<double>(C[126] + xl*(C[125]));
@@ -313,7 +313,7 @@ inline double CML1(const double* c, [[maybe_unused]] const long double* C, doubl
     return h0 + h1*RABET + h2*RABET*RABET + h3*RABET*RABET*RABET;
 }
 
-inline double CML1_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double RABET, double* d) {
+inline double CML1_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double RABET, double* d) {
     [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
     [[maybe_unused]] const double x = static_cast<double>(xl);
     const double h0 = static_cast<double>(C[117] + xl*(C[118] + xl*(C[119] + xl*(C[120] + xl*(C[121] + xl*(C[122] + xl*(C[123] + xl*(C[124]))))))));
@@ -327,7 +327,7 @@ inline double CML1_d(const double* c, [[maybe_unused]] const long double* C, dou
     return h0 + h1*RABET + h2*RABET*RABET + h3*RABET*RABET*RABET;
 }
 
-inline double CMLP(const double* c, [[maybe_unused]] const long double* C, double RAL) {
+inline double CMLP([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL) {
     if ((RAL <= 0.29671)) {  // listing: RAL .LT. 0.29671
         [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
         const double h0 = static_cast<double>(C[129] + xl*(C[130] + xl*(C[131] + xl*(C[132] + xl*(C[133] + xl*(C[134] + xl*(C[135] + xl*(C[136] + xl*(C[137])))))))));
@@ -346,7 +346,7 @@ inline double CMLP(const double* c, [[maybe_unused]] const long double* C, doubl
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CMLP_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double* d) {
+inline double CMLP_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double* d) {
     if ((RAL <= 0.29671)) {
         [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
         [[maybe_unused]] const double x = static_cast<double>(xl);
@@ -374,7 +374,7 @@ inline double CMLP_d(const double* c, [[maybe_unused]] const long double* C, dou
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CMLR(const double* c, [[maybe_unused]] const long double* C, double RAL) {
+inline double CMLR([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL) {
     if ((RAL <= 0.7854)) {  // listing: RAL .LT. 0.7854
         [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
         const double h0 = static_cast<double>(C[148] + xl*(C[149] + xl*(C[150] + xl*(C[151] + xl*(C[152] + xl*(C[153] + xl*(C[154] + xl*(C[155] + xl*(C[156])))))))));
@@ -393,7 +393,7 @@ inline double CMLR(const double* c, [[maybe_unused]] const long double* C, doubl
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CMLR_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double* d) {
+inline double CMLR_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double* d) {
     if ((RAL <= 0.7854)) {
         [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
         [[maybe_unused]] const double x = static_cast<double>(xl);
@@ -421,14 +421,14 @@ inline double CMLR_d(const double* c, [[maybe_unused]] const long double* C, dou
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CLDAD(const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR) {
+inline double CLDAD([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR) {
     [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
     const double h0 = static_cast<double>(C[168] + xl*(C[169] + xl*(C[170] + xl*(C[171] + xl*(C[172] + xl*(C[173] + xl*(C[174] + xl*(C[175]))))))));
     const double h1 = static_cast<double>(C[177] + xl*(C[176]));
     return h0 + h1*DELESR;
 }
 
-inline double CLDAD_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR, double* d) {
+inline double CLDAD_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR, double* d) {
     [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
     [[maybe_unused]] const double x = static_cast<double>(xl);
     const double h0 = static_cast<double>(C[168] + xl*(C[169] + xl*(C[170] + xl*(C[171] + xl*(C[172] + xl*(C[173] + xl*(C[174] + xl*(C[175]))))))));
@@ -440,7 +440,7 @@ inline double CLDAD_d(const double* c, [[maybe_unused]] const long double* C, do
     return h0 + h1*DELESR;
 }
 
-inline double CLDRD(const double* c, [[maybe_unused]] const long double* C, double RAL, double RARUD) {
+inline double CLDRD([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double RARUD) {
     [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
     const double h0 = static_cast<double>(C[178] + xl*(C[179] + xl*(C[180] + xl*(C[181] + xl*(C[182] + xl*(C[183] + xl*(C[184] + xl*(C[185]))))))));
     const double h1 = static_cast<double>(C[187] + xl*(C[186]));
@@ -449,7 +449,7 @@ inline double CLDRD(const double* c, [[maybe_unused]] const long double* C, doub
     return h0 + h1*RARUD + h2*RARUD*RARUD + h3*RARUD*RARUD*RARUD;
 }
 
-inline double CLDRD_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double RARUD, double* d) {
+inline double CLDRD_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double RARUD, double* d) {
     [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
     [[maybe_unused]] const double x = static_cast<double>(xl);
     const double h0 = static_cast<double>(C[178] + xl*(C[179] + xl*(C[180] + xl*(C[181] + xl*(C[182] + xl*(C[183] + xl*(C[184] + xl*(C[185]))))))));
@@ -463,7 +463,7 @@ inline double CLDRD_d(const double* c, [[maybe_unused]] const long double* C, do
     return h0 + h1*RARUD + h2*RARUD*RARUD + h3*RARUD*RARUD*RARUD;
 }
 
-inline double CLDTD(const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR) {
+inline double CLDTD([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR) {
     [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
     const double h0 = static_cast<double>(C[190] + xl*(C[191] + xl*(C[192] + xl*(C[193] + xl*(C[194] + xl*(C[195] + xl*(C[196] + xl*(C[197] + xl*(C[198])))))))));
     const double h1 = static_cast<double>(C[204] + xl*(xl*(C[202] + xl*(C[199]))));
@@ -474,7 +474,7 @@ inline double CLDTD(const double* c, [[maybe_unused]] const long double* C, doub
     return h0 + h1*DELESR + h2*DELESR*DELESR + h3*DELESR*DELESR*DELESR + h4*DELESR*DELESR*DELESR*DELESR + h5*DELESR*DELESR*DELESR*DELESR*DELESR;
 }
 
-inline double CLDTD_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR, double* d) {
+inline double CLDTD_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR, double* d) {
     [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
     [[maybe_unused]] const double x = static_cast<double>(xl);
     const double h0 = static_cast<double>(C[190] + xl*(C[191] + xl*(C[192] + xl*(C[193] + xl*(C[194] + xl*(C[195] + xl*(C[196] + xl*(C[197] + xl*(C[198])))))))));
@@ -492,7 +492,7 @@ inline double CLDTD_d(const double* c, [[maybe_unused]] const long double* C, do
     return h0 + h1*DELESR + h2*DELESR*DELESR + h3*DELESR*DELESR*DELESR + h4*DELESR*DELESR*DELESR*DELESR + h5*DELESR*DELESR*DELESR*DELESR*DELESR;
 }
 
-inline double DCLB(const double* c, [[maybe_unused]] const long double* C, double RAL) {
+inline double DCLB([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL) {
     if ((RAL < 0.0)) {  // listing: RAL .LT. 0.0
         [[maybe_unused]] const double x = RAL;
         const double h0 = c[209];
@@ -511,7 +511,7 @@ inline double DCLB(const double* c, [[maybe_unused]] const long double* C, doubl
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double DCLB_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double* d) {
+inline double DCLB_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double* d) {
     if ((RAL < 0.0)) {
         [[maybe_unused]] const double x = RAL;
         const double h0 = c[209];
@@ -535,7 +535,7 @@ inline double DCLB_d(const double* c, [[maybe_unused]] const long double* C, dou
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CMM1(const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR) {
+inline double CMM1([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR) {
     [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
     const double h0 = static_cast<double>(C[214] + xl*(C[215] + xl*(C[216] + xl*(C[217] + xl*(C[218] + xl*(C[219] + xl*(C[220] + xl*(C[221]))))))));
     const double h1 = static_cast<double>(C[223] + xl*(C[222]));
@@ -544,7 +544,7 @@ inline double CMM1(const double* c, [[maybe_unused]] const long double* C, doubl
     return h0 + h1*DELESR + h2*DELESR*DELESR + h3*DELESR*DELESR*DELESR;
 }
 
-inline double CMM1_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR, double* d) {
+inline double CMM1_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR, double* d) {
     [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
     [[maybe_unused]] const double x = static_cast<double>(xl);
     const double h0 = static_cast<double>(C[214] + xl*(C[215] + xl*(C[216] + xl*(C[217] + xl*(C[218] + xl*(C[219] + xl*(C[220] + xl*(C[221]))))))));
@@ -558,7 +558,7 @@ inline double CMM1_d(const double* c, [[maybe_unused]] const long double* C, dou
     return h0 + h1*DELESR + h2*DELESR*DELESR + h3*DELESR*DELESR*DELESR;
 }
 
-inline double CMMQ_OLD(const double* c, [[maybe_unused]] const long double* C, double RAL) {
+inline double CMMQ_OLD([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL) {
     if ((RAL < 0.25307)) {  // listing: RAL .LE. 0.25307
         [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
         const double h0 = static_cast<double>(C[226] + xl*(C[227] + xl*(C[228] + xl*(C[229] + xl*(C[230] + xl*(C[231] + xl*(C[232] + xl*(C[233] + xl*(C[234] + xl*(C[235]))))))))));
@@ -577,7 +577,7 @@ inline double CMMQ_OLD(const double* c, [[maybe_unused]] const long double* C, d
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CMMQ_OLD_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double* d) {
+inline double CMMQ_OLD_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double* d) {
     if ((RAL < 0.25307)) {
         [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
         [[maybe_unused]] const double x = static_cast<double>(xl);
@@ -606,7 +606,7 @@ inline double CMMQ_OLD_d(const double* c, [[maybe_unused]] const long double* C,
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CMN1(const double* c, [[maybe_unused]] const long double* C, double RAL, double RABET, double DELESR) {
+inline double CMN1([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double RABET, double DELESR) {
     [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
     const double h0 = static_cast<double>(C[247] + xl*(C[248] + xl*(C[249] + xl*(C[250] + xl*(C[251] + xl*(C[252] + xl*(C[253] + xl*(C[254] + xl*(C[255] + xl*(C[256]))))))))));
     const double h1 = static_cast<double>(C[268] + xl*(C[266]));
@@ -618,7 +618,7 @@ inline double CMN1(const double* c, [[maybe_unused]] const long double* C, doubl
     return h0 + h1*DELESR + h2*DELESR*DELESR + h3*RABET + h4*RABET*DELESR + h5*RABET*RABET + h6*RABET*RABET*RABET;
 }
 
-inline double CMN1_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double RABET, double DELESR, double* d) {
+inline double CMN1_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double RABET, double DELESR, double* d) {
     [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
     [[maybe_unused]] const double x = static_cast<double>(xl);
     const double h0 = static_cast<double>(C[247] + xl*(C[248] + xl*(C[249] + xl*(C[250] + xl*(C[251] + xl*(C[252] + xl*(C[253] + xl*(C[254] + xl*(C[255] + xl*(C[256]))))))))));
@@ -640,7 +640,7 @@ inline double CMN1_d(const double* c, [[maybe_unused]] const long double* C, dou
     return h0 + h1*DELESR + h2*DELESR*DELESR + h3*RABET + h4*RABET*DELESR + h5*RABET*RABET + h6*RABET*RABET*RABET;
 }
 
-inline double CNDRD(const double* c, [[maybe_unused]] const long double* C, double RAL, double RBETA, double RARUD, double DELESR) {
+inline double CNDRD([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double RBETA, double RARUD, double DELESR) {
     [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
     const double h0 = static_cast<double>(C[269] + xl*(C[270] + xl*(C[271] + xl*(C[272] + xl*(C[273] + xl*(C[274] + xl*(C[275] + xl*(C[276] + xl*(C[277])))))))));
     const double h1 = static_cast<double>(xl*(C[278]));
@@ -656,7 +656,7 @@ inline double CNDRD(const double* c, [[maybe_unused]] const long double* C, doub
     return h0 + h1*DELESR + h2*RARUD + h3*RARUD*DELESR + h4*RARUD*RARUD + h5*RARUD*RARUD*RARUD + h6*RBETA + h7*RBETA*DELESR + h8*RBETA*RARUD + h9*RBETA*RBETA + h10*RBETA*RBETA*RBETA;
 }
 
-inline double CNDRD_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double RBETA, double RARUD, double DELESR, double* d) {
+inline double CNDRD_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double RBETA, double RARUD, double DELESR, double* d) {
     [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
     [[maybe_unused]] const double x = static_cast<double>(xl);
     const double h0 = static_cast<double>(C[269] + xl*(C[270] + xl*(C[271] + xl*(C[272] + xl*(C[273] + xl*(C[274] + xl*(C[275] + xl*(C[276] + xl*(C[277])))))))));
@@ -682,7 +682,7 @@ inline double CNDRD_d(const double* c, [[maybe_unused]] const long double* C, do
     return h0 + h1*DELESR + h2*RARUD + h3*RARUD*DELESR + h4*RARUD*RARUD + h5*RARUD*RARUD*RARUD + h6*RBETA + h7*RBETA*DELESR + h8*RBETA*RARUD + h9*RBETA*RBETA + h10*RBETA*RBETA*RBETA;
 }
 
-inline double CNDAD(const double* c, [[maybe_unused]] const long double* C, double RAL, double DAILA) {
+inline double CNDAD([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double DAILA) {
     [[maybe_unused]] const double x = RAL;
     const double h0 = c[292] + x*(c[293] + x*(c[294] + x*(c[295] + x*(c[296] + x*(c[297] + x*(c[298]))))));
     const double h1 = x*(c[299]);
@@ -690,7 +690,7 @@ inline double CNDAD(const double* c, [[maybe_unused]] const long double* C, doub
     return h0 + h1*DAILA + h2*DAILA*DAILA*DAILA;
 }
 
-inline double CNDAD_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double DAILA, double* d) {
+inline double CNDAD_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double DAILA, double* d) {
     [[maybe_unused]] const double x = RAL;
     const double h0 = c[292] + x*(c[293] + x*(c[294] + x*(c[295] + x*(c[296] + x*(c[297] + x*(c[298]))))));
     const double dh0 = c[293] + x*(2.0*c[294] + x*(3.0*c[295] + x*(4.0*c[296] + x*(5.0*c[297] + x*(6.0*c[298])))));
@@ -702,7 +702,7 @@ inline double CNDAD_d(const double* c, [[maybe_unused]] const long double* C, do
     return h0 + h1*DAILA + h2*DAILA*DAILA*DAILA;
 }
 
-inline double CMNP(const double* c, [[maybe_unused]] const long double* C, double RAL) {
+inline double CMNP([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL) {
     if ((RAL <= 0.55851)) {  // listing: RAL .LT. 0.55851
         [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
         const double h0 = static_cast<double>(C[301] + xl*(C[302] + xl*(C[303] + xl*(C[304] + xl*(C[305] + xl*(C[306] + xl*(C[307] + xl*(C[308] + xl*(C[309] + xl*(C[310]))))))))));
@@ -721,7 +721,7 @@ inline double CMNP(const double* c, [[maybe_unused]] const long double* C, doubl
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CMNP_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double* d) {
+inline double CMNP_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double* d) {
     if ((RAL <= 0.55851)) {
         [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
         [[maybe_unused]] const double x = static_cast<double>(xl);
@@ -749,7 +749,7 @@ inline double CMNP_d(const double* c, [[maybe_unused]] const long double* C, dou
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CMNR(const double* c, [[maybe_unused]] const long double* C, double RAL) {
+inline double CMNR([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL) {
     if ((RAL <= -0.069813)) {  // listing: RAL .LE. -0.069813
         [[maybe_unused]] const double x = RAL;
         const double h0 = c[323];
@@ -778,7 +778,7 @@ inline double CMNR(const double* c, [[maybe_unused]] const long double* C, doubl
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CMNR_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double* d) {
+inline double CMNR_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double* d) {
     if ((RAL <= -0.069813)) {
         [[maybe_unused]] const double x = RAL;
         const double h0 = c[323];
@@ -817,7 +817,7 @@ inline double CMNR_d(const double* c, [[maybe_unused]] const long double* C, dou
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CNDTD(const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR) {
+inline double CNDTD([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR) {
     [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
     const double h0 = static_cast<double>(C[340] + xl*(C[341] + xl*(C[342] + xl*(C[343] + xl*(C[344] + xl*(C[345] + xl*(C[346])))))));
     const double h1 = static_cast<double>(C[348] + xl*(C[347]));
@@ -825,7 +825,7 @@ inline double CNDTD(const double* c, [[maybe_unused]] const long double* C, doub
     return h0 + h1*DELESR + h2*DELESR*DELESR;
 }
 
-inline double CNDTD_d(const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR, double* d) {
+inline double CNDTD_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR, double* d) {
     [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
     [[maybe_unused]] const double x = static_cast<double>(xl);
     const double h0 = static_cast<double>(C[340] + xl*(C[341] + xl*(C[342] + xl*(C[343] + xl*(C[344] + xl*(C[345] + xl*(C[346])))))));
@@ -838,7 +838,7 @@ inline double CNDTD_d(const double* c, [[maybe_unused]] const long double* C, do
     return h0 + h1*DELESR + h2*DELESR*DELESR;
 }
 
-inline double EPA02S(const double* c, [[maybe_unused]] const long double* C, double BETA) {
+inline double EPA02S([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double BETA) {
     if ((BETA < -1.0)) {  // listing: BETA .LT. -1.0
         [[maybe_unused]] const double x = BETA;
         const double h0 = c[350];
@@ -857,7 +857,7 @@ inline double EPA02S(const double* c, [[maybe_unused]] const long double* C, dou
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double EPA02S_d(const double* c, [[maybe_unused]] const long double* C, double BETA, double* d) {
+inline double EPA02S_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double BETA, double* d) {
     if ((BETA < -1.0)) {
         [[maybe_unused]] const double x = BETA;
         const double h0 = c[350];
@@ -882,7 +882,7 @@ inline double EPA02S_d(const double* c, [[maybe_unused]] const long double* C, d
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double EPA02L(const double* c, [[maybe_unused]] const long double* C, double BETA) {
+inline double EPA02L([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double BETA) {
     if ((BETA < -5.0)) {  // listing: BETA .LT. -5.0
         [[maybe_unused]] const double x = BETA;
         const double h0 = c[355];
@@ -901,7 +901,7 @@ inline double EPA02L(const double* c, [[maybe_unused]] const long double* C, dou
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double EPA02L_d(const double* c, [[maybe_unused]] const long double* C, double BETA, double* d) {
+inline double EPA02L_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double BETA, double* d) {
     if ((BETA < -5.0)) {
         [[maybe_unused]] const double x = BETA;
         const double h0 = c[355];

@@ -212,9 +212,10 @@ void Continuer::scan(const Eval& A, const Eval& B, double h, int depth) {
     const bool hb = A.stab.unstable_complex != B.stab.unstable_complex;
     const bool collision = A.stab.complex_count != B.stab.complex_count;
     const bool piece = A.piece != B.piece;
-    const bool stability_changed = A.stab.unstable != B.stab.unstable;
-    if (!lp && !bp && !hb && !(piece && stability_changed)) return;
+    if (!lp && !bp && !hb && !piece) return;
 
+    // Every breakpoint crossed is isolated (even when stability is the same on both ends of the
+    // step: it may change inside a sliver between two nearby breakpoints, as at 45 deg).
     if (piece && depth < s_.max_refinement_depth + 40) {
         // Isolate the breakpoint: bisect on which piece the point lies in.
         double a = 0.0, b = h;
@@ -347,7 +348,9 @@ Branch Continuer::run(const Vector& u0, double lambda0, const Vector* initial_ta
         std::optional<Eval> B;
         if (iters) B = evaluate(x, A.t);
         // Reject a step that turned the tangent by more than ~25 deg: it may have jumped branches.
-        if (!B || B->t.dot(A.t) < 0.9) {
+        // Across a breakpoint the tangent itself jumps; there a small step is let through.
+        const bool turned = B && B->t.dot(A.t) < 0.9 && !(B->piece != A.piece && ds <= 1e-3 * s_.ds_max);
+        if (!B || turned) {
             ds *= 0.5;
             if (ds < s_.ds_min) {
                 std::ostringstream os;

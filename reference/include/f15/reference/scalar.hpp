@@ -19,8 +19,8 @@ T parse_literal(const char* text) {
 // The listing's X**N for a whole N: repeated multiplication, as a Fortran compiler emits it.
 template <class T>
 T pw(const T& x, int n) {
-    T r = x;
-    for (int i = 1; i < n; ++i) r *= x;
+    T r = T(1);
+    for (int i = 0; i < n; ++i) r *= x;
     return r;
 }
 
