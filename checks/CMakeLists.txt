@@ -5,3 +5,4 @@ target_include_directories(f15_spec_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/spec
 target_link_libraries(f15_spec_eval PUBLIC f15_model Boost::headers nlohmann_json::nlohmann_json)
 
 add_subdirectory(engine)
+add_subdirectory(f15)

@@ -44,7 +44,22 @@ void ModelVariant::use_candidate(std::string_view ambiguity, std::string_view so
     name += "+" + std::string(ambiguity) + ":" + std::string(source);
 }
 
-std::vector<std::string> variant_names() { return {"mcdonnell_1990", "baumann_old_cmq"}; }
+std::vector<std::string> variant_names() {
+    return {"mcdonnell_1990", "baumann_old_cmq", "mcdonnell_1990_real_literals"};
+}
+
+void ModelVariant::round_literals_to_single() {
+    for (std::size_t i = 0; i < slots.size(); ++i) {
+        slots[i] = static_cast<float>(slots[i]);
+        slots_long[i] = static_cast<float>(slots[i]);
+    }
+    for (BumpParams* b : {&cyrb, &cnrb}) {
+        for (double* v : {&b->amplitude, &b->alpha_start, &b->alpha_end, &b->alpha_peak, &b->beta_start, &b->beta_end,
+                          &b->beta_peak, &b->guard_alpha_min, &b->guard_beta_min, &b->guard_beta_max}) {
+            *v = static_cast<float>(*v);
+        }
+    }
+}
 
 ModelVariant variant_by_name(std::string_view name) {
     ModelVariant v;
@@ -52,6 +67,11 @@ ModelVariant variant_by_name(std::string_view name) {
     if (name == "baumann_old_cmq") {
         v.name = "baumann_old_cmq";
         v.cmq = PitchDampingFit::baumann_old;
+        return v;
+    }
+    if (name == "mcdonnell_1990_real_literals") {
+        v.name = "mcdonnell_1990_real_literals";
+        v.round_literals_to_single();
         return v;
     }
     std::string known;

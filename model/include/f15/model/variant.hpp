@@ -42,9 +42,15 @@ struct ModelVariant {
     // Replace the chosen literal(s) of an ambiguity by the reading of one source. Throws
     // std::invalid_argument naming the ambiguities that have numeric candidates when none fits.
     void use_candidate(std::string_view ambiguity, std::string_view source);
+
+    // Every literal of the fits and bumps rounded to IEEE single, as a strict Fortran 77 compiler
+    // reads the listing's REAL constants (spec section 13). The difference this makes to a result
+    // is the floor of any comparison with the thesis's printed numbers.
+    void round_literals_to_single();
 };
 
-// The named variants: "mcdonnell_1990" (default) and "baumann_old_cmq". Throws
+// The named variants: "mcdonnell_1990" (default), "baumann_old_cmq" and
+// "mcdonnell_1990_real_literals" (round_literals_to_single). Throws
 // std::invalid_argument listing the known names for anything else.
 ModelVariant variant_by_name(std::string_view name);
 std::vector<std::string> variant_names();

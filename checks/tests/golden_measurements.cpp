@@ -1,0 +1,271 @@
+#include "golden_measurements.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "f15/aircraft/equilibrium_problem.hpp"
+#include "f15/reference/model.hpp"
+#include "golden_runs.hpp"
+
+namespace f15::checks {
+namespace {
+
+using engine::PointType;
+using engine::SpecialPoint;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+double alpha(const SpecialPoint& s) { return s.u[model::kAlphaDeg]; }
+bool stable_side(const SpecialPoint& s) { return s.unstable_before == 0 || s.unstable_after == 0; }
+bool is_bifurcation(const SpecialPoint& s) { return s.type != PointType::EP && s.type != PointType::BP; }
+
+// The parameter extent [lo, hi] of the stable stretches of a run whose bounding points have
+// alpha within [alpha_lo, alpha_hi], and the alphas at its ends.
+struct Stretch {
+    double lo = kNaN, hi = kNaN, alpha_at_lo = kNaN, alpha_at_hi = kNaN;
+    double width() const { return hi - lo; }
+};
+Stretch stable_stretch(const std::string& run, double alpha_lo, double alpha_hi) {
+    Stretch st;
+    for (const auto& b : thesis_run(run).branches)
+        for (const auto& s : b.branch.special) {
+            if (!is_bifurcation(s) || !stable_side(s) || alpha(s) < alpha_lo || alpha(s) > alpha_hi) continue;
+            if (std::isnan(st.lo) || s.lambda < st.lo) { st.lo = s.lambda; st.alpha_at_lo = alpha(s); }
+            if (std::isnan(st.hi) || s.lambda > st.hi) { st.hi = s.lambda; st.alpha_at_hi = alpha(s); }
+        }
+    return st;
+}
+
+// The first Hopf point of a run (alpha in a window) that changes stability.
+SpecialPoint hopf(const std::string& run, double alpha_lo, double alpha_hi) {
+    const auto h = specials(thesis_run(run), PointType::HB,
+                            [&](const SpecialPoint& s) { return stable_side(s) && alpha(s) >= alpha_lo && alpha(s) <= alpha_hi; });
+    if (h.empty()) {
+        SpecialPoint none{};
+        none.lambda = kNaN;
+        none.lyapunov1 = kNaN;
+        return none;
+    }
+    return h.front();
+}
+double sign(double x) { return std::isnan(x) ? kNaN : (x < 0 ? -1.0 : 1.0); }
+
+double alpha_extent(const std::string& run, bool want_max) {
+    double lo = 1e9, hi = -1e9;
+    for (const auto& p : all_points(thesis_run(run))) {
+        lo = std::min(lo, p.u[0]);
+        hi = std::max(hi, p.u[0]);
+    }
+    return want_max ? hi : lo;
+}
+double stable_points(const std::string& run) {
+    double n = 0;
+    for (const auto& p : all_points(thesis_run(run))) n += p.stability.unstable == 0;
+    return n;
+}
+
+// The spin equilibrium at elevator lambda on spin_elevator (optionally in another variant).
+model::StateVector spin_at(double lambda, const model::ModelVariant* v = nullptr) {
+    return equilibrium_at(thesis_run("spin_elevator"), lambda,
+                          [](const engine::BranchPoint& p) { return p.u[0] > 60; }, v);
+}
+// The eigenvalue with the largest real part (Im >= 0) at the spin at elevator 0 (claim E5).
+std::complex<double> e5_eigenvalue(const model::ModelVariant* v) {
+    const auto u = spin_at(0.0, v);
+    const model::FastModel m(v ? *v : model::ModelVariant{});
+    model::Jacobians jac;
+    model::ParamVector p = thesis_run("spin_elevator").start_params;
+    p[model::kElevatorDeg] = 0.0;
+    m.rhs_and_jacobians(u, p, jac);
+    const auto ev = engine::stability_of(jac.states).eigenvalues;
+    for (const auto& l : ev)
+        if (l.imag() >= 0) return l;
+    return ev.front();
+}
+const model::ModelVariant& real_literals() {
+    static const model::ModelVariant v = model::variant_by_name("mcdonnell_1990_real_literals");
+    return v;
+}
+
+// Along a one-parameter run, the state component k at parameter value lambda on the start
+// branches (the two halves from the start point).
+double component_at(const std::string& run, double lambda, int k) {
+    const auto& r = thesis_run(run);
+    const int start_branches = r.spec.direction == aircraft::Direction::both ? 2 : 1;
+    const engine::BranchPoint* best = nullptr;
+    for (int b = 0; b < start_branches; ++b)
+        for (const auto& p : r.branches[b].branch.points)
+            if (!best || std::abs(p.lambda - lambda) < std::abs(best->lambda - lambda)) best = &p;
+    return best->u[k];
+}
+
+bool all_stable_no_fold(const std::string& run) {
+    return stable_points(run) == all_points(thesis_run(run)).size() &&
+           specials(thesis_run(run), PointType::LP).empty();
+}
+
+// Pitch damping at alpha (deg) from the reference form: the new (McDonnell) or the old fit.
+double cmmq(double alpha_deg, bool new_fit) {
+    const long double ral = alpha_deg / 57.29577951L;
+    return double(new_fit ? reference::CMMQ_NEW<long double>(ral * 57.29577951L) : reference::CMMQ_OLD<long double>(ral));
+}
+
+double max_parameter(const std::string& run) {
+    double m = -1e9;
+    for (const auto& p : all_points(thesis_run(run))) m = std::max(m, p.lambda);
+    return m;
+}
+
+}  // namespace
+
+const std::map<std::string, std::function<double()>>& claim_measurements() {
+    static const std::map<std::string, std::function<double()>> m = {
+        // Baseline elevator sweep.
+        {"E1.hopf_elevator", [] { return hopf("low_alpha_elevator", 15, 25).lambda; }},
+        {"E1.hopf_lyapunov_sign", [] { return sign(hopf("low_alpha_elevator", 15, 25).lyapunov1); }},
+        {"E2.mid_branch_alpha", [] { return 0.5 * (alpha_extent("mid_alpha_elevator_32", false) + alpha_extent("mid_alpha_elevator_32", true)); }},
+        {"E2.mid_branch_stable_points", [] { return stable_points("mid_alpha_elevator_32"); }},
+        {"E2.high_branch_alpha_min", [] { return alpha_extent("mid_alpha_elevator_48", false); }},
+        {"E2.high_branch_alpha_max", [] { return alpha_extent("mid_alpha_elevator_48", true); }},
+        {"E2.high_branch_stable_points", [] { return stable_points("mid_alpha_elevator_48"); }},
+        {"E3.spin_alpha_min", [] { return alpha_extent("spin_elevator", false); }},
+        {"E3.spin_alpha_max", [] { return alpha_extent("spin_elevator", true); }},
+        {"E4.stable_spin_lower", [] { return stable_stretch("spin_elevator", 60, 90).lo; }},
+        {"E4.stable_spin_upper", [] { return stable_stretch("spin_elevator", 60, 90).hi; }},
+        {"E4.lower_hopf_lyapunov_sign", [] { return sign(hopf("spin_elevator", 75, 90).lyapunov1); }},
+        {"E4.upper_hopf_lyapunov_sign", [] { return sign(hopf("spin_elevator", 60, 72).lyapunov1); }},
+        {"E5.eigenvalue_real", [] { return e5_eigenvalue(nullptr).real(); }},
+        {"E5.eigenvalue_real@real_literals", [] { return e5_eigenvalue(&real_literals()).real(); }},
+        {"E5.eigenvalue_imag", [] { return e5_eigenvalue(nullptr).imag(); }},
+        {"E5.eigenvalue_imag@real_literals", [] { return e5_eigenvalue(&real_literals()).imag(); }},
+        {"E6.left_spin_hopf_elevator", [] { return hopf("left_spin_elevator", 60, 90).lambda; }},
+        {"E6.left_spin_hopf_lyapunov_sign", [] { return sign(hopf("left_spin_elevator", 60, 90).lyapunov1); }},
+        {"E6.left_spin_fold_elevator", [] {
+             const auto lp = specials(thesis_run("left_spin_elevator"), PointType::LP, stable_side);
+             return lp.empty() ? kNaN : lp.front().lambda;
+         }},
+        {"E7.p", [] { return spin_at(-19.14)[model::kRollRate]; }},
+        {"E7.p@real_literals", [] { return spin_at(-19.14, &real_literals())[model::kRollRate]; }},
+        {"E7.q", [] { return spin_at(-19.14)[model::kPitchRate]; }},
+        {"E7.q@real_literals", [] { return spin_at(-19.14, &real_literals())[model::kPitchRate]; }},
+        {"E7.r", [] { return spin_at(-19.14)[model::kYawRate]; }},
+        {"E7.r@real_literals", [] { return spin_at(-19.14, &real_literals())[model::kYawRate]; }},
+        {"E8.wing_rock_onset_under_stable_spin", [] {
+             const double h = hopf("low_alpha_elevator", 15, 25).lambda;
+             const auto st = stable_stretch("spin_elevator", 60, 90);
+             return double(h > st.lo && h < st.hi);
+         }},
+        // Old versus new Cmq.
+        {"C1.old_cmq_low_alpha_hopf_count", [] {
+             return double(specials(thesis_run("low_alpha_elevator_old_cmq"), PointType::HB,
+                                    [](const SpecialPoint& s) { return alpha(s) < 18 && stable_side(s); }).size());
+         }},
+        {"C1.new_cmq_low_alpha_hopf_count", [] {
+             return double(specials(thesis_run("low_alpha_elevator"), PointType::HB,
+                                    [](const SpecialPoint& s) { return alpha(s) < 18 && stable_side(s); }).size());
+         }},
+        {"C2.new_cmq_stable_rudder_width", [] { return stable_stretch("spin_rudder", 60, 90).width(); }},
+        {"C2.old_cmq_stable_rudder_width", [] { return stable_stretch("spin_rudder_old_cmq", 60, 90).width(); }},
+        {"C3.new_cmq_less_negative_over_stable_spin_alphas", [] {
+             const double lo = hopf("spin_elevator", 60, 72).u[0], hi = hopf("spin_elevator", 75, 90).u[0];
+             for (double a = lo; a <= hi; a += 0.1) {
+                 if (!(cmmq(a, true) > cmmq(a, false))) return 0.0;
+             }
+             return 1.0;
+         }},
+        {"C3.crossover_alpha", [] {
+             // Bisection on CMMQ_NEW - CMMQ_OLD between 60 deg (old above) and 70 deg (new above),
+             // after checking that new > old everywhere from 70 to 89 deg.
+             for (double a = 70.0; a <= 89.0; a += 0.1)
+                 if (!(cmmq(a, true) > cmmq(a, false))) return kNaN;
+             double lo = 60.0, hi = 70.0;
+             for (int i = 0; i < 60; ++i) {
+                 const double mid = 0.5 * (lo + hi);
+                 (cmmq(mid, true) > cmmq(mid, false) ? hi : lo) = mid;
+             }
+             return hi;
+         }},
+        // Thrust level.
+        {"T1.alpha_change_0_to_30klbf", [] {
+             return component_at("low_alpha_thrust", 30.0, 0) - component_at("low_alpha_thrust", 0.0, 0);
+         }},
+        {"T1.max_total_thrust_klbf", [] { return max_parameter("low_alpha_thrust"); }},
+        {"T1.reaches_alpha_90", [] { return double(alpha_extent("low_alpha_thrust", true) >= 89.99); }},
+        {"T2.stable_spin_shrinks_with_thrust", [] {
+             const double w0 = stable_stretch("spin_elevator_thrust_0", 60, 90).width();
+             const double w1 = stable_stretch("spin_elevator", 60, 90).width();
+             const double w2 = stable_stretch("spin_elevator_thrust_29p2", 60, 90).width();
+             return double(w0 > w1 && w1 > w2);
+         }},
+        {"T3.spin_alpha_falls_with_thrust", [] {
+             return double(component_at("spin_thrust", 0.0, 0) > component_at("spin_thrust", 8.3, 0) &&
+                           component_at("spin_thrust", 8.3, 0) > component_at("spin_thrust", 60.0, 0));
+         }},
+        {"T3.hopf_at_high_thrust", [] { return double(!std::isnan(hopf("spin_thrust", 60, 90).lambda) && hopf("spin_thrust", 60, 90).lambda > 8.3); }},
+        // Asymmetric thrust.
+        {"A1.low_alpha_stable_without_fold", [] {
+             return double(all_stable_no_fold("low_alpha_thrust_left") && all_stable_no_fold("low_alpha_thrust_right"));
+         }},
+        {"A2.stable_alpha_min", [] { const auto s = stable_stretch("spin_thrust_left", 60, 90); return std::min(s.alpha_at_lo, s.alpha_at_hi); }},
+        {"A2.stable_alpha_max", [] { const auto s = stable_stretch("spin_thrust_left", 60, 90); return std::max(s.alpha_at_lo, s.alpha_at_hi); }},
+        {"A4.stable_alpha_min", [] { const auto s = stable_stretch("spin_thrust_right", 50, 60); return std::min(s.alpha_at_lo, s.alpha_at_hi); }},
+        {"A4.stable_alpha_max", [] { const auto s = stable_stretch("spin_thrust_right", 50, 60); return std::max(s.alpha_at_lo, s.alpha_at_hi); }},
+        {"A5.fold_right_engine_klbf", [] {
+             const auto lp = specials(thesis_run("spin_thrust_right"), PointType::LP, [](const SpecialPoint& s) { return alpha(s) > 45; });
+             return lp.empty() ? kNaN : lp.front().lambda;
+         }},
+        {"A7.stable_spin_lower", [] { return stable_stretch("spin_elevator_right_flameout", 60, 90).lo; }},
+        {"A7.stable_spin_upper", [] { return stable_stretch("spin_elevator_right_flameout", 60, 90).hi; }},
+        {"A7.wing_rock_onset_delayed", [] {
+             return double(hopf("low_alpha_elevator_right_flameout", 15, 25).lambda < hopf("low_alpha_elevator", 15, 25).lambda);
+         }},
+        {"A8.stable_spin_lower", [] { return stable_stretch("spin_elevator_left_flameout", 60, 90).lo; }},
+        {"A8.stable_spin_upper", [] { return stable_stretch("spin_elevator_left_flameout", 60, 90).hi; }},
+        // Thrust vectoring.
+        {"V1.alpha_change_nose_down_20deg", [] { return component_at("spin_pitch_vector_8p3", -20, 0) - component_at("spin_pitch_vector_8p3", 0, 0); }},
+        {"V1.alpha_rises_nose_up", [] { return double(component_at("spin_pitch_vector_8p3", 20, 0) > component_at("spin_pitch_vector_8p3", 0, 0)); }},
+        {"V1.nose_down_hopf_at_8p3klbf", [] {
+             return double(!specials(thesis_run("spin_pitch_vector_8p3"), PointType::HB, [](const SpecialPoint& s) { return s.lambda < 0; }).empty());
+         }},
+        {"V1.nose_down_hopf_at_29p2klbf", [] {
+             return double(!specials(thesis_run("spin_pitch_vector_29p2"), PointType::HB, [](const SpecialPoint& s) { return s.lambda < 0; }).empty());
+         }},
+        {"V1.nose_up_hopf_at_29p2klbf", [] {
+             return double(!specials(thesis_run("spin_pitch_vector_29p2"), PointType::HB, [](const SpecialPoint& s) { return s.lambda > 0; }).empty());
+         }},
+        {"V2.p_positive_q_negative", [] {
+             for (const char* run : {"spin_pitch_vector_8p3", "spin_pitch_vector_29p2"})
+                 for (const auto& p : all_points(thesis_run(run)))
+                     if (!(p.u[model::kRollRate] > 0 && p.u[model::kPitchRate] < 0)) return 0.0;
+             return 1.0;
+         }},
+        {"V2.nose_down_q_more_negative", [] {
+             return double(component_at("spin_pitch_vector_8p3", -20, 3) < component_at("spin_pitch_vector_8p3", 0, 3));
+         }},
+        {"V2.max_q_nose_up_29p2klbf", [] {
+             double q = -1e9;
+             for (const auto& p : all_points(thesis_run("spin_pitch_vector_29p2")))
+                 if (p.lambda > 0) q = std::max(q, p.u[model::kPitchRate]);
+             return q;
+         }},
+        {"V4.low_alpha_fold_yaw_vector", [] {
+             const auto lp = specials(thesis_run("low_alpha_yaw_vector"), PointType::LP,
+                                      [](const SpecialPoint& s) { return alpha(s) < 25 && s.lambda > 0; });
+             return lp.empty() ? kNaN : lp.front().lambda;
+         }},
+        {"V5.first_hopf_yaw_vector", [] { return hopf("spin_yaw_vector_8p3", 60, 75).lambda; }},
+        {"V5.stable_branch_alpha_mid", [] {
+             const auto s = stable_stretch("spin_yaw_vector_8p3", 50, 60);
+             return 0.5 * (s.alpha_at_lo + s.alpha_at_hi);
+         }},
+        {"V5.less_vectoring_at_29p2klbf", [] {
+             return double(hopf("spin_yaw_vector_29p2", 60, 75).lambda < hopf("spin_yaw_vector_8p3", 60, 75).lambda);
+         }},
+        // Model notes.
+        {"M3.max_thrust_to_weight", [] { return max_parameter("low_alpha_thrust") / 37.0; }},
+    };
+    return m;
+}
+
+}  // namespace f15::checks

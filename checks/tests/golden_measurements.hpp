@@ -1,0 +1,12 @@
+#pragma once
+// What the suite measures for each thesis claim: one named quantity per check of
+// golden/thesis_claims.json ("measure": key). Booleans are 1 (holds) or 0.
+#include <functional>
+#include <map>
+#include <string>
+
+namespace f15::checks {
+
+const std::map<std::string, std::function<double()>>& claim_measurements();
+
+}  // namespace f15::checks

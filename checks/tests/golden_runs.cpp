@@ -1,0 +1,47 @@
+#include "golden_runs.hpp"
+
+#include <limits>
+
+#include "f15/aircraft/equilibrium_problem.hpp"
+
+namespace f15::checks {
+
+const aircraft::RunResult& thesis_run(const std::string& name) {
+    static std::map<std::string, aircraft::RunResult> cache;
+    auto it = cache.find(name);
+    if (it == cache.end()) {
+        const auto spec = aircraft::read_run_file(std::string(F15_SOURCE_DIR) + "/checks/f15/runs/" + name + ".json");
+        it = cache.emplace(name, aircraft::run_equilibrium(spec)).first;
+    }
+    return it->second;
+}
+
+std::vector<engine::SpecialPoint> specials(const aircraft::RunResult& r, engine::PointType type,
+                                           const std::function<bool(const engine::SpecialPoint&)>& where) {
+    std::vector<engine::SpecialPoint> out;
+    for (const auto& b : r.branches)
+        for (const auto& s : b.branch.special)
+            if (s.type == type && (!where || where(s))) out.push_back(s);
+    return out;
+}
+
+std::vector<engine::BranchPoint> all_points(const aircraft::RunResult& r) {
+    std::vector<engine::BranchPoint> out;
+    for (const auto& b : r.branches) out.insert(out.end(), b.branch.points.begin(), b.branch.points.end());
+    return out;
+}
+
+model::StateVector equilibrium_at(const aircraft::RunResult& r, double lambda,
+                                  const std::function<bool(const engine::BranchPoint&)>& where,
+                                  const model::ModelVariant* variant) {
+    const engine::BranchPoint* best = nullptr;
+    for (const auto& b : r.branches)
+        for (const auto& p : b.branch.points)
+            if ((!where || where(p)) && (!best || std::abs(p.lambda - lambda) < std::abs(best->lambda - lambda))) best = &p;
+    if (!best) throw std::runtime_error("no branch point matches");
+    const aircraft::EquilibriumProblem problem(model::FastModel(variant ? *variant : r.spec.variant), r.start_params,
+                                               r.spec.parameter);
+    return engine::solve_equilibrium(problem, best->u, lambda, r.spec.settings);
+}
+
+}  // namespace f15::checks

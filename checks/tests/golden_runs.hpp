@@ -1,0 +1,27 @@
+#pragma once
+// The thesis's run files executed once per test binary, and small queries on their results.
+#include <functional>
+#include <map>
+#include <string>
+
+#include "f15/aircraft/equilibrium_run.hpp"
+
+namespace f15::checks {
+
+// The result of checks/f15/runs/NAME.json (computed on first use, then cached).
+const aircraft::RunResult& thesis_run(const std::string& name);
+
+// All special points of one type whose state satisfies `where` (default: all).
+std::vector<engine::SpecialPoint> specials(const aircraft::RunResult& r, engine::PointType type,
+                                           const std::function<bool(const engine::SpecialPoint&)>& where = {});
+
+// Every branch point of every branch, flattened.
+std::vector<engine::BranchPoint> all_points(const aircraft::RunResult& r);
+
+// The equilibrium on the run's branches at parameter value lambda, corrected by Newton from the
+// nearest computed point whose state satisfies `where`.
+model::StateVector equilibrium_at(const aircraft::RunResult& r, double lambda,
+                                  const std::function<bool(const engine::BranchPoint&)>& where = {},
+                                  const model::ModelVariant* variant = nullptr);
+
+}  // namespace f15::checks
