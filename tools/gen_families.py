@@ -204,12 +204,42 @@ def sec_partial(sec_vars, pows, j):
     return coef + (m if m else "1.0") if coef else (m if m else "1.0")
 
 
-def fast_piece(fam_name, pi, piece, variables, slots, output_scale):
-    """Returns (value_code_lines, deriv_code_lines) computing v (and d[]) for one piece."""
+class ExpansionTable:
+    """Each polynomial group of the fast form, re-expanded about the middle of its piece."""
+
+    def __init__(self):
+        self.rows = []  # (base, degree, center_offset_text, [(slot, degree)])
+        self.size = 0
+
+    def add(self, degree, center_offset_text, terms):
+        base = self.size
+        self.rows.append((base, degree, center_offset_text, terms))
+        self.size += degree + 1
+        return base
+
+
+def piece_center(piece, prim):
+    """A point in the middle of the piece's interval within the model's domain."""
+    lo, hi = VARIABLE_RANGE[prim]
+    iv = piece["interval"]
+    if iv.get("lower") is not None:
+        lo = max(lo, iv["lower"]) if iv["lower"] <= hi else iv["lower"]
+    if iv.get("upper") is not None:
+        hi = min(hi, iv["upper"]) if iv["upper"] >= lo else iv["upper"]
+    return round(0.5 * (lo + hi), 6)
+
+
+def fast_piece(fam_name, pi, piece, variables, slots, expansions):
+    """Returns (value_code_lines, deriv_code_lines) computing v (and d[]) for one piece.
+
+    Every group (a polynomial in the primary variable times a monomial in the others) is
+    evaluated from coefficients re-expanded about the middle m of the piece: the printed
+    polynomials, expanded about 0 or a piece end, have terms up to 1e5 that cancel to values of
+    order 1 at high alpha; about m their terms are of the order of the value, so double Horner
+    keeps full precision. The re-expansion runs once per model (expand_literals, long double)."""
     prim = variables[0]
     secs = variables[1:]
     shift = piece.get("shift", {}).get(prim)
-    x = "x"
     groups = {}
     for mi, m in enumerate(piece["monomials"]):
         for v in m["powers"]:
@@ -219,32 +249,21 @@ def fast_piece(fam_name, pi, piece, variables, slots, output_scale):
         key = tuple(m["powers"].get(s, 0) for s in secs)
         deg = m["powers"].get(prim, 0)
         groups.setdefault(key, {}).setdefault(deg, []).append(slot)
-    extended = output_scale * piece_abs_sum_max(piece, prim, secs) > EXTENDED_ABS_SUM
-    if extended:
-        # Ill-conditioned piece (large cancelling terms): Horner in long double on the literals as
-        # long double, so the 11 extra bits absorb the cancellation; the partials stay in double.
-        xl = f"static_cast<long double>({prim})" + (f" - {ld_lit(shift_text(piece, prim))}" if shift else "")
-        val_lines = [f"[[maybe_unused]] const long double xl = {xl};"]
-        der_lines = list(val_lines) + ["[[maybe_unused]] const double x = static_cast<double>(xl);"]
-    else:
-        val_lines = [f"[[maybe_unused]] const double x = {prim}" + (f" - ({float(shift)!r})" if shift else "") + ";"]
-        der_lines = list(val_lines)
+    center = piece_center(piece, prim)
+    # The group polynomials are in t = prim - shift; evaluated at x = prim - center they are
+    # polynomials in x about t = center - shift.
+    offset = f"{center!r}L" if not shift else f"{center!r}L - {ld_lit(shift_text(piece, prim))}"
+    lines = [f"[[maybe_unused]] const double x = {prim} - ({center!r});"]
+    val_lines, der_lines = list(lines), list(lines)
     vterms, dterms_prim, dterms_sec = [], [], [[] for _ in secs]
     for gi, (key, degs) in enumerate(sorted(groups.items())):
         n = max(degs)
-        cs = [None] * (n + 1)
-        cls = [None] * (n + 1)
-        dcs = [None] * max(n, 1)
-        for deg, sl in degs.items():
-            e = " + ".join(f"c[{s}]" for s in sl)
-            e = e if len(sl) == 1 else f"({e})"
-            el = " + ".join(f"C[{s}]" for s in sl)
-            cls[deg] = el if len(sl) == 1 else f"({el})"
-            cs[deg] = e
-            if deg >= 1:
-                dcs[deg - 1] = e if deg == 1 else f"{float(deg)!r}*{e}"
-        h = f"static_cast<double>({horner(cls, 'xl')})" if extended else horner(cs, x)
-        dh = horner(dcs, x) if n >= 1 else "0.0"
+        terms = [(sl, deg) for deg, sls in sorted(degs.items()) for sl in sls]
+        base = expansions.add(n, offset, terms)
+        cs = [f"E[{base + k}]" for k in range(n + 1)]
+        dcs = [f"E[{base + k}]" if k == 1 else f"{float(k)!r}*E[{base + k}]" for k in range(1, n + 1)]
+        h = horner(cs, "x")
+        dh = horner(dcs, "x") if n >= 1 else "0.0"
         mono = sec_monomial(secs, key)
         val_lines.append(f"const double h{gi} = {h};")
         der_lines.append(f"const double h{gi} = {h};")
@@ -264,49 +283,13 @@ def fast_piece(fam_name, pi, piece, variables, slots, output_scale):
     return val_lines, der_lines
 
 
-# Pieces whose sum of |terms| exceeds this anywhere in the model's domain are evaluated in long
-# double: in double their cancellation would cost more than 1e-15 absolute in the coefficient,
-# which the dynamic pressure (K14 V^2 ~ 6e2 at 1000 ft/s) amplifies past the 1e-12 cross-check.
-EXTENDED_ABS_SUM = 4.0
-# Magnitude bounds of the variables over the model's domain (alpha -20..90 deg, |beta|, controls
-# <= 30 deg), in the fits' units.
+# The model's domain in the fits' units (alpha -20..90 deg), for the expansion centres.
 VARIABLE_RANGE = {"RAL": (-20 / 57.29577951, 90 / 57.29577951), "BETA": (-30.0, 30.0), "CL": (-0.02, 0.04)}
-SECONDARY_BOUND = {"RABET": 0.53, "RBETA": 0.53, "DELESR": 0.53, "RARUD": 0.53, "DAILA": 30.0}
-
-
-def piece_abs_sum_max(piece, prim, secs):
-    lo, hi = VARIABLE_RANGE[prim]
-    iv = piece["interval"]
-    if iv.get("lower") is not None:
-        lo = max(lo, iv["lower"])
-    if iv.get("upper") is not None:
-        hi = min(hi, iv["upper"])
-    if hi < lo:
-        return 0.0
-    shift = piece.get("shift", {}).get(prim, 0.0)
-    worst = 0.0
-    for k in range(401):
-        v = lo + (hi - lo) * k / 400
-        total = 0.0
-        for m in piece["monomials"]:
-            t = abs(m["coefficient"]) * abs(v - shift) ** m["powers"].get(prim, 0)
-            for sname in secs:
-                t *= SECONDARY_BOUND[sname] ** m["powers"].get(sname, 0)
-            total += t
-        worst = max(worst, total)
-    return worst
-
-
-def output_scale(fam):
-    """Largest factor the family is multiplied by in the assembly: per-degree derivatives multiply
-    a control or beta in degrees (up to 30 deg)."""
-    return 30.0 if fam.get("units") == "1/deg" else 1.0
 
 
 def shift_text(piece, prim):
-    """The printed text of a piece's shift (from its monomials' listing form or the test)."""
-    value = piece["shift"][prim]
-    return repr(value)
+    """The printed text of a piece's shift."""
+    return repr(piece["shift"][prim])
 
 
 def ld_lit(text):
@@ -324,6 +307,7 @@ def fast_condition(var, tests):
 
 def gen_fast(fams, spec):
     slots = SlotTable()
+    expansions = ExpansionTable()
     defs = []
     for name, fam in fams.items():
         variables = monomial_vars(fam)
@@ -332,7 +316,7 @@ def gen_fast(fams, spec):
         pieces = fam["pieces"]
         single = len(pieces) == 1 and pieces[0]["interval"].get("lower") is None and pieces[0]["interval"].get("upper") is None
         for pi, p in enumerate(pieces):
-            vl, dl = fast_piece(name, pi, p, variables, slots, output_scale(fam))
+            vl, dl = fast_piece(name, pi, p, variables, slots, expansions)
             if single:
                 vbody += vl
                 dbody += dl
@@ -348,9 +332,9 @@ def gen_fast(fams, spec):
             vbody.append("return std::numeric_limits<double>::quiet_NaN();")
             dbody.append("for (int i = 0; i < %d; ++i) d[i] = std::numeric_limits<double>::quiet_NaN();" % len(variables))
             dbody.append("return std::numeric_limits<double>::quiet_NaN();")
-        defs.append(f"inline double {name}([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, {args}) {{")
+        defs.append(f"inline double {name}([[maybe_unused]] const double* E, {args}) {{")
         defs += ["    " + l for l in vbody] + ["}\n"]
-        defs.append(f"inline double {name}_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, {args}, double* d) {{")
+        defs.append(f"inline double {name}_d([[maybe_unused]] const double* E, {args}, double* d) {{")
         defs += ["    " + l for l in dbody] + ["}\n"]
 
     # Numeric rejected candidates of the ambiguity table that replace exactly one tagged literal.
@@ -387,15 +371,17 @@ def gen_fast(fams, spec):
            "// One row per printed literal of the polynomial families: where it stands in the spec.",
            "struct SlotInfo {\n    const char* family;\n    int piece;\n    int monomial;\n    const char* text;\n    const char* ambiguity;  // \"\" when unambiguous\n};",
            "extern const std::array<SlotInfo, kSlotCount> kSlotInfo;",
-           "// The chosen (printed) values, in slot order.",
-           "extern const std::array<double, kSlotCount> kDefaultSlots;",
-           "// The same literals as long double, for the pieces evaluated in extended precision.",
-           "extern const std::array<long double, kSlotCount> kDefaultSlotsLong;\n",
+           "// The chosen (printed) values in slot order, as long double from their decimal text.",
+           "extern const std::array<long double, kSlotCount> kDefaultLiterals;\n",
            "// A numeric rejected candidate of the spec's ambiguity table, and the slot it replaces",
            "// (an ambiguity that covers several literals has one row per literal).",
            "struct LiteralCandidate {\n    const char* ambiguity;\n    const char* source;\n    std::size_t slot;\n    const char* text;\n    double value;\n};",
            f"inline constexpr std::size_t kCandidateCount = {len(candidates)};",
            "extern const std::array<LiteralCandidate, kCandidateCount> kLiteralCandidates;\n",
+           "// The literals re-expanded about each piece's middle, as the fast form's families read them.",
+           f"inline constexpr std::size_t kExpandedCount = {expansions.size};",
+           "// Fills E[kExpandedCount] from the literal table C (long double, as printed or overridden).",
+           "void expand_literals(const long double* C, double* E);\n",
            "// Where the piecewise families switch pieces (RAL in rad, BETA in deg), as printed.",
            "struct Breakpoint {\n    const char* family;\n    const char* variable;\n    double value;\n};",
            f"inline constexpr std::array<Breakpoint, {len(breakpoints)}> kBreakpoints = {{{{",
@@ -403,9 +389,9 @@ def gen_fast(fams, spec):
            "}};\n",
            "}  // namespace f15::model::generated"]
     hpp = [HEADER, "#pragma once\n", "// The fast form's polynomial families: Horner evaluation with exact partial derivatives.",
-           "// NAME(c, C, args) returns the value; NAME_d(c, C, args, d) also writes d[i] = dNAME/d(args[i]).",
-           "// c and C are the variant's literal table in double and long double (generated_slots.hpp);",
-           "// pieces with large cancelling terms run Horner in long double. Piece tests are the",
+           "// NAME(E, args) returns the value; NAME_d(E, args, d) also writes d[i] = dNAME/d(args[i]).",
+           "// E is the variant's literal table re-expanded about each piece's middle (expand_literals in",
+           "// generated_slots.hpp), so double Horner keeps full precision. Piece tests are the",
            "// listing's, rewritten so that the double comparison equals the exact decimal one.",
            "#include <limits>\n",
            "namespace f15::model::generated {\n"]
@@ -418,14 +404,36 @@ def gen_fast(fams, spec):
     for fam, pi, mi, text, amb in slots.rows:
         cpp.append(f'    {{"{fam}", {pi}, {mi}, "{text}", "{amb or ""}"}},')
     cpp.append("}};\n")
-    cpp.append("const std::array<double, kSlotCount> kDefaultSlots = {{")
-    for fam, pi, mi, text, amb in slots.rows:
-        cpp.append(f"    {cpp_lit(text) if not text.startswith('-') else '-' + cpp_lit(text)},  // {fam} piece {pi + 1} #{mi + 1}")
-    cpp.append("}};\n")
-    cpp.append("const std::array<long double, kSlotCount> kDefaultSlotsLong = {{")
+    cpp.append("const std::array<long double, kSlotCount> kDefaultLiterals = {{")
     for fam, pi, mi, text, amb in slots.rows:
         cpp.append(f"    {ld_lit(text if not text.startswith('-') else '-' + cpp_lit(text)) if text.startswith('-') else ld_lit(cpp_lit(text))},")
     cpp.append("}};\n")
+    cpp.append("namespace {")
+    cpp.append("// One polynomial group: its coefficients start at E[base]; the printed terms (slot, power)")
+    cpp.append("// sum to a polynomial in t; it is re-expanded in powers of x = t - offset.")
+    cpp.append("struct Expansion {\n    int base;\n    int degree;\n    long double offset;\n    int first_term;\n    int term_count;\n};")
+    cpp.append("struct Term {\n    int slot;\n    int power;\n};")
+    terms_flat = []
+    cpp.append(f"constexpr Expansion kExpansions[] = {{")
+    for base, n, off, terms in expansions.rows:
+        cpp.append(f"    {{{base}, {n}, {off}, {len(terms_flat)}, {len(terms)}}},")
+        terms_flat += terms
+    cpp.append("};")
+    cpp.append("constexpr Term kTerms[] = {")
+    for i in range(0, len(terms_flat), 8):
+        cpp.append("    " + " ".join(f"{{{sl}, {deg}}}," for sl, deg in terms_flat[i:i + 8]))
+    cpp.append("};")
+    cpp.append("}  // namespace\n")
+    cpp.append("void expand_literals(const long double* C, double* E) {")
+    cpp.append("    for (const Expansion& g : kExpansions) {")
+    cpp.append("        long double a[16] = {};")
+    cpp.append("        for (int k = 0; k < g.term_count; ++k) a[kTerms[g.first_term + k].power] += C[kTerms[g.first_term + k].slot];")
+    cpp.append("        // Taylor shift by offset (repeated synthetic division): a becomes the coefficients in x.")
+    cpp.append("        for (int i = 0; i < g.degree; ++i)")
+    cpp.append("            for (int k = g.degree - 1; k >= i; --k) a[k] += g.offset * a[k + 1];")
+    cpp.append("        for (int k = 0; k <= g.degree; ++k) E[g.base + k] = static_cast<double>(a[k]);")
+    cpp.append("    }")
+    cpp.append("}\n")
     cpp.append("const std::array<LiteralCandidate, kCandidateCount> kLiteralCandidates = {{")
     for amb, src, slot, tok in candidates:
         cpp.append(f'    {{"{amb}", "{src}", {slot}, "{tok}", {tok}}},')

@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "f15/model/fast_model.hpp"
 #include "f15/model/variant.hpp"
 #include "f15/reference/model.hpp"
 #include "f15/spec_eval/spec_eval.hpp"
@@ -53,11 +54,10 @@ constexpr double kDegrad = 57.29577951;      // the listing's DEGRAD: deg -> rad
 
 using Args = std::vector<double>;
 using ReferenceFn = std::function<long double(const Args&)>;
-// The fast form's literal tables: c in double, C in long double (its ill-conditioned pieces run
-// Horner in long double; see model/src/generated_families.hpp).
+// The fast form's literal table, re-expanded about each piece's middle (the families read it;
+// see model/src/generated_families.hpp).
 struct Tables {
-    const double* c;
-    const long double* C;
+    const double* E;
 };
 using FastFn = std::function<double(const Tables&, const Args&)>;
 using FastPartialFn = std::function<double(const Tables&, const Args&, double*)>;
@@ -79,23 +79,22 @@ struct FastForm {
     FastPartialFn partial;
 };
 using D = const double*;
-using LD = const long double*;
-FastForm fast(double (*v)(D, LD, double), double (*d)(D, LD, double, double*)) {
-    return {[v](const Tables& t, const Args& a) { return v(t.c, t.C, a[0]); },
-            [d](const Tables& t, const Args& a, double* out) { return d(t.c, t.C, a[0], out); }};
+FastForm fast(double (*v)(D, double), double (*d)(D, double, double*)) {
+    return {[v](const Tables& t, const Args& a) { return v(t.E, a[0]); },
+            [d](const Tables& t, const Args& a, double* out) { return d(t.E, a[0], out); }};
 }
-FastForm fast(double (*v)(D, LD, double, double), double (*d)(D, LD, double, double, double*)) {
-    return {[v](const Tables& t, const Args& a) { return v(t.c, t.C, a[0], a[1]); },
-            [d](const Tables& t, const Args& a, double* out) { return d(t.c, t.C, a[0], a[1], out); }};
+FastForm fast(double (*v)(D, double, double), double (*d)(D, double, double, double*)) {
+    return {[v](const Tables& t, const Args& a) { return v(t.E, a[0], a[1]); },
+            [d](const Tables& t, const Args& a, double* out) { return d(t.E, a[0], a[1], out); }};
 }
-FastForm fast(double (*v)(D, LD, double, double, double), double (*d)(D, LD, double, double, double, double*)) {
-    return {[v](const Tables& t, const Args& a) { return v(t.c, t.C, a[0], a[1], a[2]); },
-            [d](const Tables& t, const Args& a, double* out) { return d(t.c, t.C, a[0], a[1], a[2], out); }};
+FastForm fast(double (*v)(D, double, double, double), double (*d)(D, double, double, double, double*)) {
+    return {[v](const Tables& t, const Args& a) { return v(t.E, a[0], a[1], a[2]); },
+            [d](const Tables& t, const Args& a, double* out) { return d(t.E, a[0], a[1], a[2], out); }};
 }
-FastForm fast(double (*v)(D, LD, double, double, double, double),
-              double (*d)(D, LD, double, double, double, double, double*)) {
-    return {[v](const Tables& t, const Args& a) { return v(t.c, t.C, a[0], a[1], a[2], a[3]); },
-            [d](const Tables& t, const Args& a, double* out) { return d(t.c, t.C, a[0], a[1], a[2], a[3], out); }};
+FastForm fast(double (*v)(D, double, double, double, double),
+              double (*d)(D, double, double, double, double, double*)) {
+    return {[v](const Tables& t, const Args& a) { return v(t.E, a[0], a[1], a[2], a[3]); },
+            [d](const Tables& t, const Args& a, double* out) { return d(t.E, a[0], a[1], a[2], a[3], out); }};
 }
 
 struct FamilyForms {
@@ -129,8 +128,8 @@ const SpecEvaluator& spec() {
 }
 
 const Tables& slots() {
-    static const f15::model::ModelVariant variant;
-    static const Tables tables{variant.slots.data(), variant.slots_long.data()};
+    static const f15::model::FastModel model;
+    static const Tables tables{model.expanded_literals().data()};
     return tables;
 }
 

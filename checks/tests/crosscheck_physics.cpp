@@ -78,8 +78,7 @@ TEST_CASE("with rudder and sideslip together the printed CNDRD breaks mirror sym
     // RBETA*DELESR, RBETA*RARUD, RBETA^3, ...), so Cn(-beta, -rudder) != -Cn(beta, rudder). This is
     // the listing as printed (spec A-34 area, section 6): the suite keeps it and measures it here.
     const model::FastModel fast;
-    const double* c = fast.variant().slots.data();
-    const long double* C = fast.variant().slots_long.data();
+    const double* E = fast.expanded_literals().data();
     checks::PointSampler sampler(36);
     for (int k = 0; k < 500; ++k) {
         auto pt = sampler.next();
@@ -95,8 +94,8 @@ TEST_CASE("with rudder and sideslip together the printed CNDRD breaks mirror sym
         // The whole Cn asymmetry is CNDRD's odd-in-beta part times the rudder and DRFLX3.
         const double RAL = pt.u[0] / 57.29577951, RBETA = pt.u[1] / 57.29577951;
         const double RARUD = std::abs(pt.p[1]) / 57.29577951, DELESR = pt.p[0] / 57.29577951;
-        const double odd = model::generated::CNDRD(c, C, RAL, -RBETA, RARUD, DELESR) -
-                           model::generated::CNDRD(c, C, RAL, RBETA, RARUD, DELESR);
+        const double odd = model::generated::CNDRD(E, RAL, -RBETA, RARUD, DELESR) -
+                           model::generated::CNDRD(E, RAL, RBETA, RARUD, DELESR);
         const double expected = -pt.p[1] * 0.89 * odd;
         CHECK(std::abs((cm.CNM + cf.CNM) - expected) <= tol);
     }

@@ -31,19 +31,14 @@ constexpr double CL_DIVISOR = 57.29578;
 constexpr double ENGINE_Y_FT = 25.5 / 12.0, ENGINE_Z_FT = 0.25 / 12.0, NOZZLE_X_FT = 20.219;
 
 // Evaluate a generated family at double or dual arguments.
-// The literal tables of a variant, as the generated families take them.
-struct Literals {
-    const double* c;
-    const long double* C;
-};
-
+// E: the variant's literals re-expanded about each piece's middle (FastModel::expanded_).
 template <auto Fv, auto Fd, class... A>
-auto family(const Literals& L, const A&... a) {
+auto family(const double* E, const A&... a) {
     if constexpr ((std::is_same_v<A, double> && ...)) {
-        return Fv(L.c, L.C, a...);
+        return Fv(E, a...);
     } else {
         double d[sizeof...(A)];
-        Dual out(Fd(L.c, L.C, value(a)..., d));
+        Dual out(Fd(E, value(a)..., d));
         int i = 0;
         ((out.g += d[i++] * a.g), ...);
         return out;
@@ -154,9 +149,8 @@ struct Totals {
 
 // COEFF: aerodynamic plus thrust coefficients (spec sections 8-10).
 template <class T>
-Totals<T> coeff(const ModelVariant& var, const std::array<T, 8>& U, const std::array<T, 8>& PAR) {
+Totals<T> coeff(const ModelVariant& var, const double* c, const std::array<T, 8>& U, const std::array<T, 8>& PAR) {
     using std::abs, detail::abs, std::sin, detail::sin, std::cos, detail::cos;
-    const Literals c{var.slots.data(), var.slots_long.data()};
     const T RAL = U[0] / DEGRAD;
     const T& BETA = U[1];
     const T RBETA = BETA / DEGRAD;
@@ -235,10 +229,10 @@ Totals<T> coeff(const ModelVariant& var, const std::array<T, 8>& U, const std::a
 
 // FUNX: the equations of motion (spec section 5).
 template <class T>
-std::array<T, 8> funx(const ModelVariant& var, const std::array<T, 8>& U, const std::array<T, 8>& PAR,
-                      Totals<T>& C) {
+std::array<T, 8> funx(const ModelVariant& var, const double* E, const std::array<T, 8>& U,
+                      const std::array<T, 8>& PAR, Totals<T>& C) {
     using std::sin, detail::sin, std::cos, detail::cos;
-    C = coeff(var, U, PAR);
+    C = coeff(var, E, U, PAR);
     const T V = U[7] * 1000.0;
     const T inv_v = 1.0 / V;
     const T &P = U[2], &Q = U[3], &R = U[4];
@@ -271,7 +265,9 @@ Coefficients as_coefficients(const Totals<T>& t) {
 
 }  // namespace
 
-FastModel::FastModel(ModelVariant variant) : variant_(std::move(variant)) {}
+FastModel::FastModel(ModelVariant variant) : variant_(std::move(variant)) {
+    generated::expand_literals(variant_.literals.data(), expanded_.data());
+}
 
 StateVector FastModel::rhs(const StateVector& u, const ParamVector& p, Coefficients* coefficients) const {
     std::array<double, 8> U, PAR;
@@ -280,7 +276,7 @@ StateVector FastModel::rhs(const StateVector& u, const ParamVector& p, Coefficie
         PAR[i] = p[i];
     }
     Totals<double> C;
-    const auto F = funx(variant_, U, PAR, C);
+    const auto F = funx(variant_, expanded_.data(), U, PAR, C);
     if (coefficients) *coefficients = as_coefficients(C);
     return StateVector(F.data());
 }
@@ -293,7 +289,7 @@ StateVector FastModel::rhs_and_jacobians(const StateVector& u, const ParamVector
         PAR[i] = Dual::input(p[i], 8 + i);
     }
     Totals<Dual> C;
-    const auto F = funx(variant_, U, PAR, C);
+    const auto F = funx(variant_, expanded_.data(), U, PAR, C);
     if (coefficients) *coefficients = as_coefficients(C);
     StateVector f;
     for (int i = 0; i < 8; ++i) {

@@ -3,134 +3,129 @@
 #pragma once
 
 // The fast form's polynomial families: Horner evaluation with exact partial derivatives.
-// NAME(c, C, args) returns the value; NAME_d(c, C, args, d) also writes d[i] = dNAME/d(args[i]).
-// c and C are the variant's literal table in double and long double (generated_slots.hpp);
-// pieces with large cancelling terms run Horner in long double. Piece tests are the
+// NAME(E, args) returns the value; NAME_d(E, args, d) also writes d[i] = dNAME/d(args[i]).
+// E is the variant's literal table re-expanded about each piece's middle (expand_literals in
+// generated_slots.hpp), so double Horner keeps full precision. Piece tests are the
 // listing's, rewritten so that the double comparison equals the exact decimal one.
 #include <limits>
 
 namespace f15::model::generated {
 
-inline double CFZ1([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR) {
-    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-    const double h0 = static_cast<double>(C[0] + xl*(C[1] + xl*(C[2] + xl*(C[3] + xl*(C[4])))));
-    const double h1 = static_cast<double>(C[5]);
-    const double h2 = static_cast<double>(C[6]);
+inline double CFZ1([[maybe_unused]] const double* E, double RAL, double DELESR) {
+    [[maybe_unused]] const double x = RAL - (0.610865);
+    const double h0 = E[0] + x*(E[1] + x*(E[2] + x*(E[3] + x*(E[4]))));
+    const double h1 = E[5];
+    const double h2 = E[6];
     return h0 + h1*DELESR + h2*DELESR*DELESR;
 }
 
-inline double CFZ1_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR, double* d) {
-    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-    [[maybe_unused]] const double x = static_cast<double>(xl);
-    const double h0 = static_cast<double>(C[0] + xl*(C[1] + xl*(C[2] + xl*(C[3] + xl*(C[4])))));
-    const double dh0 = c[1] + x*(2.0*c[2] + x*(3.0*c[3] + x*(4.0*c[4])));
-    const double h1 = static_cast<double>(C[5]);
-    const double h2 = static_cast<double>(C[6]);
+inline double CFZ1_d([[maybe_unused]] const double* E, double RAL, double DELESR, double* d) {
+    [[maybe_unused]] const double x = RAL - (0.610865);
+    const double h0 = E[0] + x*(E[1] + x*(E[2] + x*(E[3] + x*(E[4]))));
+    const double dh0 = E[1] + x*(2.0*E[2] + x*(3.0*E[3] + x*(4.0*E[4])));
+    const double h1 = E[5];
+    const double h2 = E[6];
     d[0] = dh0;
     d[1] = h1 + h2*2.0*DELESR;
     return h0 + h1*DELESR + h2*DELESR*DELESR;
 }
 
-inline double CFX1([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double CL) {
-    [[maybe_unused]] const long double xl = static_cast<long double>(CL);
-    const double h0 = static_cast<double>(C[7] + xl*(C[8] + xl*(C[9] + xl*(C[10] + xl*(C[11])))));
+inline double CFX1([[maybe_unused]] const double* E, double CL) {
+    [[maybe_unused]] const double x = CL - (0.01);
+    const double h0 = E[7] + x*(E[8] + x*(E[9] + x*(E[10] + x*(E[11]))));
     return h0;
 }
 
-inline double CFX1_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double CL, double* d) {
-    [[maybe_unused]] const long double xl = static_cast<long double>(CL);
-    [[maybe_unused]] const double x = static_cast<double>(xl);
-    const double h0 = static_cast<double>(C[7] + xl*(C[8] + xl*(C[9] + xl*(C[10] + xl*(C[11])))));
-    const double dh0 = c[8] + x*(2.0*c[9] + x*(3.0*c[10] + x*(4.0*c[11])));
+inline double CFX1_d([[maybe_unused]] const double* E, double CL, double* d) {
+    [[maybe_unused]] const double x = CL - (0.01);
+    const double h0 = E[7] + x*(E[8] + x*(E[9] + x*(E[10] + x*(E[11]))));
+    const double dh0 = E[8] + x*(2.0*E[9] + x*(3.0*E[10] + x*(4.0*E[11])));
     d[0] = dh0;
     return h0;
 }
 
-inline double CFX2([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR) {
-    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-    const double h0 = static_cast<double>((C[12] + C[19]) + xl*(C[13] + xl*(C[14] + xl*(C[15] + xl*(C[16])))));
-    const double h1 = static_cast<double>(C[17]);
-    const double h2 = static_cast<double>(C[18]);
+inline double CFX2([[maybe_unused]] const double* E, double RAL, double DELESR) {
+    [[maybe_unused]] const double x = RAL - (0.610865);
+    const double h0 = E[12] + x*(E[13] + x*(E[14] + x*(E[15] + x*(E[16]))));
+    const double h1 = E[17];
+    const double h2 = E[18];
     return h0 + h1*DELESR + h2*DELESR*DELESR;
 }
 
-inline double CFX2_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR, double* d) {
-    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-    [[maybe_unused]] const double x = static_cast<double>(xl);
-    const double h0 = static_cast<double>((C[12] + C[19]) + xl*(C[13] + xl*(C[14] + xl*(C[15] + xl*(C[16])))));
-    const double dh0 = c[13] + x*(2.0*c[14] + x*(3.0*c[15] + x*(4.0*c[16])));
-    const double h1 = static_cast<double>(C[17]);
-    const double h2 = static_cast<double>(C[18]);
+inline double CFX2_d([[maybe_unused]] const double* E, double RAL, double DELESR, double* d) {
+    [[maybe_unused]] const double x = RAL - (0.610865);
+    const double h0 = E[12] + x*(E[13] + x*(E[14] + x*(E[15] + x*(E[16]))));
+    const double dh0 = E[13] + x*(2.0*E[14] + x*(3.0*E[15] + x*(4.0*E[16])));
+    const double h1 = E[17];
+    const double h2 = E[18];
     d[0] = dh0;
     d[1] = h1 + h2*2.0*DELESR;
     return h0 + h1*DELESR + h2*DELESR*DELESR;
 }
 
-inline double CFY1([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double RABET, double DELESR) {
-    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-    const double h0 = static_cast<double>(C[20] + xl*(C[21] + xl*(C[22] + xl*(C[23] + xl*(C[24] + xl*(C[25] + xl*(C[26])))))));
-    const double h1 = static_cast<double>(C[32] + xl*(C[30]));
-    const double h2 = static_cast<double>(C[28] + xl*(C[27]));
-    const double h3 = static_cast<double>(C[31]);
-    const double h4 = static_cast<double>(C[29]);
+inline double CFY1([[maybe_unused]] const double* E, double RAL, double RABET, double DELESR) {
+    [[maybe_unused]] const double x = RAL - (0.610865);
+    const double h0 = E[19] + x*(E[20] + x*(E[21] + x*(E[22] + x*(E[23] + x*(E[24] + x*(E[25]))))));
+    const double h1 = E[26] + x*(E[27]);
+    const double h2 = E[28] + x*(E[29]);
+    const double h3 = E[30];
+    const double h4 = E[31];
     return h0 + h1*DELESR + h2*RABET + h3*RABET*DELESR + h4*RABET*RABET;
 }
 
-inline double CFY1_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double RABET, double DELESR, double* d) {
-    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-    [[maybe_unused]] const double x = static_cast<double>(xl);
-    const double h0 = static_cast<double>(C[20] + xl*(C[21] + xl*(C[22] + xl*(C[23] + xl*(C[24] + xl*(C[25] + xl*(C[26])))))));
-    const double dh0 = c[21] + x*(2.0*c[22] + x*(3.0*c[23] + x*(4.0*c[24] + x*(5.0*c[25] + x*(6.0*c[26])))));
-    const double h1 = static_cast<double>(C[32] + xl*(C[30]));
-    const double dh1 = c[30];
-    const double h2 = static_cast<double>(C[28] + xl*(C[27]));
-    const double dh2 = c[27];
-    const double h3 = static_cast<double>(C[31]);
-    const double h4 = static_cast<double>(C[29]);
+inline double CFY1_d([[maybe_unused]] const double* E, double RAL, double RABET, double DELESR, double* d) {
+    [[maybe_unused]] const double x = RAL - (0.610865);
+    const double h0 = E[19] + x*(E[20] + x*(E[21] + x*(E[22] + x*(E[23] + x*(E[24] + x*(E[25]))))));
+    const double dh0 = E[20] + x*(2.0*E[21] + x*(3.0*E[22] + x*(4.0*E[23] + x*(5.0*E[24] + x*(6.0*E[25])))));
+    const double h1 = E[26] + x*(E[27]);
+    const double dh1 = E[27];
+    const double h2 = E[28] + x*(E[29]);
+    const double dh2 = E[29];
+    const double h3 = E[30];
+    const double h4 = E[31];
     d[0] = dh0 + dh1*DELESR + dh2*RABET;
     d[1] = h2 + h3*DELESR + h4*2.0*RABET;
     d[2] = h1 + h3*RABET;
     return h0 + h1*DELESR + h2*RABET + h3*RABET*DELESR + h4*RABET*RABET;
 }
 
-inline double CFYP([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL) {
+inline double CFYP([[maybe_unused]] const double* E, double RAL) {
     if ((RAL <= 0.52359998)) {  // listing: RAL .LT. .52359998
-        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-        const double h0 = static_cast<double>(C[33] + xl*(C[34] + xl*(C[35] + xl*(C[36] + xl*(C[37] + xl*(C[38] + xl*(C[39] + xl*(C[40] + xl*(C[41] + xl*(C[42]))))))))));
+        [[maybe_unused]] const double x = RAL - (0.087267);
+        const double h0 = E[32] + x*(E[33] + x*(E[34] + x*(E[35] + x*(E[36] + x*(E[37] + x*(E[38] + x*(E[39] + x*(E[40] + x*(E[41])))))))));
         return h0;
     }
     if ((RAL > 0.52359998) && (RAL <= 0.610865)) {  // listing: (RAL .GE. .52359998) .AND. (RAL .LE. .610865)
-        [[maybe_unused]] const double x = RAL - (0.52359998);
-        const double h0 = c[43] + x*(c[44] + x*(c[45] + x*(c[46])));
+        [[maybe_unused]] const double x = RAL - (0.567232);
+        const double h0 = E[42] + x*(E[43] + x*(E[44] + x*(E[45])));
         return h0;
     }
     if ((RAL > 0.610865)) {  // listing: RAL .GT. 0.610865
-        [[maybe_unused]] const double x = RAL;
-        const double h0 = c[47];
+        [[maybe_unused]] const double x = RAL - (1.090831);
+        const double h0 = E[46];
         return h0;
     }
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CFYP_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double* d) {
+inline double CFYP_d([[maybe_unused]] const double* E, double RAL, double* d) {
     if ((RAL <= 0.52359998)) {
-        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-        [[maybe_unused]] const double x = static_cast<double>(xl);
-        const double h0 = static_cast<double>(C[33] + xl*(C[34] + xl*(C[35] + xl*(C[36] + xl*(C[37] + xl*(C[38] + xl*(C[39] + xl*(C[40] + xl*(C[41] + xl*(C[42]))))))))));
-        const double dh0 = c[34] + x*(2.0*c[35] + x*(3.0*c[36] + x*(4.0*c[37] + x*(5.0*c[38] + x*(6.0*c[39] + x*(7.0*c[40] + x*(8.0*c[41] + x*(9.0*c[42]))))))));
+        [[maybe_unused]] const double x = RAL - (0.087267);
+        const double h0 = E[32] + x*(E[33] + x*(E[34] + x*(E[35] + x*(E[36] + x*(E[37] + x*(E[38] + x*(E[39] + x*(E[40] + x*(E[41])))))))));
+        const double dh0 = E[33] + x*(2.0*E[34] + x*(3.0*E[35] + x*(4.0*E[36] + x*(5.0*E[37] + x*(6.0*E[38] + x*(7.0*E[39] + x*(8.0*E[40] + x*(9.0*E[41]))))))));
         d[0] = dh0;
         return h0;
     }
     if ((RAL > 0.52359998) && (RAL <= 0.610865)) {
-        [[maybe_unused]] const double x = RAL - (0.52359998);
-        const double h0 = c[43] + x*(c[44] + x*(c[45] + x*(c[46])));
-        const double dh0 = c[44] + x*(2.0*c[45] + x*(3.0*c[46]));
+        [[maybe_unused]] const double x = RAL - (0.567232);
+        const double h0 = E[42] + x*(E[43] + x*(E[44] + x*(E[45])));
+        const double dh0 = E[43] + x*(2.0*E[44] + x*(3.0*E[45]));
         d[0] = dh0;
         return h0;
     }
     if ((RAL > 0.610865)) {
-        [[maybe_unused]] const double x = RAL;
-        const double h0 = c[47];
+        [[maybe_unused]] const double x = RAL - (1.090831);
+        const double h0 = E[46];
         d[0] = 0.0;
         return h0;
     }
@@ -138,67 +133,66 @@ inline double CFYP_d([[maybe_unused]] const double* c, [[maybe_unused]] const lo
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CFYR([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL) {
+inline double CFYR([[maybe_unused]] const double* E, double RAL) {
     if ((RAL < -0.06981)) {  // listing: RAL .LT. -0.06981
-        [[maybe_unused]] const double x = RAL;
-        const double h0 = c[48];
+        [[maybe_unused]] const double x = RAL - (-0.209438);
+        const double h0 = E[47];
         return h0;
     }
     if ((RAL >= -0.06981) && (RAL < 0.0)) {  // listing: (RAL .GE. -0.06981) .AND. (RAL .LT. 0.0)
-        [[maybe_unused]] const double x = RAL - (-0.06981);
-        const double h0 = c[49] + x*(x*(c[50] + x*(c[51])));
+        [[maybe_unused]] const double x = RAL - (-0.034905);
+        const double h0 = E[48] + x*(E[49] + x*(E[50] + x*(E[51])));
         return h0;
     }
     if ((RAL >= 0.0) && (RAL < 0.523599)) {  // listing: (RAL .GE. 0.0) .AND. (RAL .LE. 0.523599)
-        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-        const double h0 = static_cast<double>(C[52] + xl*(C[53] + xl*(C[54] + xl*(C[55] + xl*(C[56] + xl*(C[57] + xl*(C[58] + xl*(C[59]))))))));
+        [[maybe_unused]] const double x = RAL - (0.2618);
+        const double h0 = E[52] + x*(E[53] + x*(E[54] + x*(E[55] + x*(E[56] + x*(E[57] + x*(E[58] + x*(E[59])))))));
         return h0;
     }
     if ((RAL >= 0.523599) && (RAL < 0.61087)) {  // listing: (RAL .GT. 0.523599) .AND. (RAL .LE. 0.61087)
-        [[maybe_unused]] const double x = RAL - (0.52359903);
-        const double h0 = c[60] + x*(c[61] + x*(c[62] + x*(c[63])));
+        [[maybe_unused]] const double x = RAL - (0.567235);
+        const double h0 = E[60] + x*(E[61] + x*(E[62] + x*(E[63])));
         return h0;
     }
     if ((RAL >= 0.61087)) {  // listing: RAL .GT. 0.61087
-        [[maybe_unused]] const double x = RAL;
-        const double h0 = c[64];
+        [[maybe_unused]] const double x = RAL - (1.090833);
+        const double h0 = E[64];
         return h0;
     }
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CFYR_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double* d) {
+inline double CFYR_d([[maybe_unused]] const double* E, double RAL, double* d) {
     if ((RAL < -0.06981)) {
-        [[maybe_unused]] const double x = RAL;
-        const double h0 = c[48];
+        [[maybe_unused]] const double x = RAL - (-0.209438);
+        const double h0 = E[47];
         d[0] = 0.0;
         return h0;
     }
     if ((RAL >= -0.06981) && (RAL < 0.0)) {
-        [[maybe_unused]] const double x = RAL - (-0.06981);
-        const double h0 = c[49] + x*(x*(c[50] + x*(c[51])));
-        const double dh0 = x*(2.0*c[50] + x*(3.0*c[51]));
+        [[maybe_unused]] const double x = RAL - (-0.034905);
+        const double h0 = E[48] + x*(E[49] + x*(E[50] + x*(E[51])));
+        const double dh0 = E[49] + x*(2.0*E[50] + x*(3.0*E[51]));
         d[0] = dh0;
         return h0;
     }
     if ((RAL >= 0.0) && (RAL < 0.523599)) {
-        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-        [[maybe_unused]] const double x = static_cast<double>(xl);
-        const double h0 = static_cast<double>(C[52] + xl*(C[53] + xl*(C[54] + xl*(C[55] + xl*(C[56] + xl*(C[57] + xl*(C[58] + xl*(C[59]))))))));
-        const double dh0 = c[53] + x*(2.0*c[54] + x*(3.0*c[55] + x*(4.0*c[56] + x*(5.0*c[57] + x*(6.0*c[58] + x*(7.0*c[59]))))));
+        [[maybe_unused]] const double x = RAL - (0.2618);
+        const double h0 = E[52] + x*(E[53] + x*(E[54] + x*(E[55] + x*(E[56] + x*(E[57] + x*(E[58] + x*(E[59])))))));
+        const double dh0 = E[53] + x*(2.0*E[54] + x*(3.0*E[55] + x*(4.0*E[56] + x*(5.0*E[57] + x*(6.0*E[58] + x*(7.0*E[59]))))));
         d[0] = dh0;
         return h0;
     }
     if ((RAL >= 0.523599) && (RAL < 0.61087)) {
-        [[maybe_unused]] const double x = RAL - (0.52359903);
-        const double h0 = c[60] + x*(c[61] + x*(c[62] + x*(c[63])));
-        const double dh0 = c[61] + x*(2.0*c[62] + x*(3.0*c[63]));
+        [[maybe_unused]] const double x = RAL - (0.567235);
+        const double h0 = E[60] + x*(E[61] + x*(E[62] + x*(E[63])));
+        const double dh0 = E[61] + x*(2.0*E[62] + x*(3.0*E[63]));
         d[0] = dh0;
         return h0;
     }
     if ((RAL >= 0.61087)) {
-        [[maybe_unused]] const double x = RAL;
-        const double h0 = c[64];
+        [[maybe_unused]] const double x = RAL - (1.090833);
+        const double h0 = E[64];
         d[0] = 0.0;
         return h0;
     }
@@ -206,45 +200,44 @@ inline double CFYR_d([[maybe_unused]] const double* c, [[maybe_unused]] const lo
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CYDAD([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL) {
+inline double CYDAD([[maybe_unused]] const double* E, double RAL) {
     if ((RAL <= 0.55851)) {  // listing: RAL .LT. 0.55851
-        [[maybe_unused]] const double x = RAL;
-        const double h0 = c[65] + x*(c[66] + x*(c[67] + x*(c[68] + x*(c[69] + x*(c[70] + x*(c[71] + x*(c[72] + x*(c[73]))))))));
+        [[maybe_unused]] const double x = RAL - (0.104722);
+        const double h0 = E[65] + x*(E[66] + x*(E[67] + x*(E[68] + x*(E[69] + x*(E[70] + x*(E[71] + x*(E[72] + x*(E[73]))))))));
         return h0;
     }
     if ((RAL > 0.55851) && (RAL < 0.61087)) {  // listing: (RAL .GE. 0.55851) .AND. (RAL .LT. 0.61087)
-        [[maybe_unused]] const double x = RAL - (0.55851001);
-        const double h0 = c[74] + x*(c[75] + x*(c[76] + x*(c[77])));
+        [[maybe_unused]] const double x = RAL - (0.58469);
+        const double h0 = E[74] + x*(E[75] + x*(E[76] + x*(E[77])));
         return h0;
     }
     if ((RAL >= 0.61087)) {  // listing: RAL .GE. 0.61087
-        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-        const double h0 = static_cast<double>(C[78] + xl*(C[79] + xl*(C[80] + xl*(C[81] + xl*(C[82] + xl*(C[83] + xl*(xl*(C[84] + xl*(xl*(C[85]))))))))));
+        [[maybe_unused]] const double x = RAL - (1.090833);
+        const double h0 = E[78] + x*(E[79] + x*(E[80] + x*(E[81] + x*(E[82] + x*(E[83] + x*(E[84] + x*(E[85] + x*(E[86] + x*(E[87])))))))));
         return h0;
     }
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CYDAD_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double* d) {
+inline double CYDAD_d([[maybe_unused]] const double* E, double RAL, double* d) {
     if ((RAL <= 0.55851)) {
-        [[maybe_unused]] const double x = RAL;
-        const double h0 = c[65] + x*(c[66] + x*(c[67] + x*(c[68] + x*(c[69] + x*(c[70] + x*(c[71] + x*(c[72] + x*(c[73]))))))));
-        const double dh0 = c[66] + x*(2.0*c[67] + x*(3.0*c[68] + x*(4.0*c[69] + x*(5.0*c[70] + x*(6.0*c[71] + x*(7.0*c[72] + x*(8.0*c[73])))))));
+        [[maybe_unused]] const double x = RAL - (0.104722);
+        const double h0 = E[65] + x*(E[66] + x*(E[67] + x*(E[68] + x*(E[69] + x*(E[70] + x*(E[71] + x*(E[72] + x*(E[73]))))))));
+        const double dh0 = E[66] + x*(2.0*E[67] + x*(3.0*E[68] + x*(4.0*E[69] + x*(5.0*E[70] + x*(6.0*E[71] + x*(7.0*E[72] + x*(8.0*E[73])))))));
         d[0] = dh0;
         return h0;
     }
     if ((RAL > 0.55851) && (RAL < 0.61087)) {
-        [[maybe_unused]] const double x = RAL - (0.55851001);
-        const double h0 = c[74] + x*(c[75] + x*(c[76] + x*(c[77])));
-        const double dh0 = c[75] + x*(2.0*c[76] + x*(3.0*c[77]));
+        [[maybe_unused]] const double x = RAL - (0.58469);
+        const double h0 = E[74] + x*(E[75] + x*(E[76] + x*(E[77])));
+        const double dh0 = E[75] + x*(2.0*E[76] + x*(3.0*E[77]));
         d[0] = dh0;
         return h0;
     }
     if ((RAL >= 0.61087)) {
-        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-        [[maybe_unused]] const double x = static_cast<double>(xl);
-        const double h0 = static_cast<double>(C[78] + xl*(C[79] + xl*(C[80] + xl*(C[81] + xl*(C[82] + xl*(C[83] + xl*(xl*(C[84] + xl*(xl*(C[85]))))))))));
-        const double dh0 = c[79] + x*(2.0*c[80] + x*(3.0*c[81] + x*(4.0*c[82] + x*(5.0*c[83] + x*(x*(7.0*c[84] + x*(x*(9.0*c[85]))))))));
+        [[maybe_unused]] const double x = RAL - (1.090833);
+        const double h0 = E[78] + x*(E[79] + x*(E[80] + x*(E[81] + x*(E[82] + x*(E[83] + x*(E[84] + x*(E[85] + x*(E[86] + x*(E[87])))))))));
+        const double dh0 = E[79] + x*(2.0*E[80] + x*(3.0*E[81] + x*(4.0*E[82] + x*(5.0*E[83] + x*(6.0*E[84] + x*(7.0*E[85] + x*(8.0*E[86] + x*(9.0*E[87]))))))));
         d[0] = dh0;
         return h0;
     }
@@ -252,121 +245,116 @@ inline double CYDAD_d([[maybe_unused]] const double* c, [[maybe_unused]] const l
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CYDRD([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double RARUD) {
-    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-    const double h0 = static_cast<double>(C[86] + xl*(C[87] + xl*(C[88] + xl*(C[89] + xl*(C[90] + xl*(C[91] + xl*(C[92] + xl*(C[93]))))))));
-    const double h1 = static_cast<double>(C[95] + xl*(C[94]));
-    const double h2 = static_cast<double>(C[96]);
-    const double h3 = static_cast<double>(C[97]);
+inline double CYDRD([[maybe_unused]] const double* E, double RAL, double RARUD) {
+    [[maybe_unused]] const double x = RAL - (0.610865);
+    const double h0 = E[88] + x*(E[89] + x*(E[90] + x*(E[91] + x*(E[92] + x*(E[93] + x*(E[94] + x*(E[95])))))));
+    const double h1 = E[96] + x*(E[97]);
+    const double h2 = E[98];
+    const double h3 = E[99];
     return h0 + h1*RARUD + h2*RARUD*RARUD + h3*RARUD*RARUD*RARUD;
 }
 
-inline double CYDRD_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double RARUD, double* d) {
-    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-    [[maybe_unused]] const double x = static_cast<double>(xl);
-    const double h0 = static_cast<double>(C[86] + xl*(C[87] + xl*(C[88] + xl*(C[89] + xl*(C[90] + xl*(C[91] + xl*(C[92] + xl*(C[93]))))))));
-    const double dh0 = c[87] + x*(2.0*c[88] + x*(3.0*c[89] + x*(4.0*c[90] + x*(5.0*c[91] + x*(6.0*c[92] + x*(7.0*c[93]))))));
-    const double h1 = static_cast<double>(C[95] + xl*(C[94]));
-    const double dh1 = c[94];
-    const double h2 = static_cast<double>(C[96]);
-    const double h3 = static_cast<double>(C[97]);
+inline double CYDRD_d([[maybe_unused]] const double* E, double RAL, double RARUD, double* d) {
+    [[maybe_unused]] const double x = RAL - (0.610865);
+    const double h0 = E[88] + x*(E[89] + x*(E[90] + x*(E[91] + x*(E[92] + x*(E[93] + x*(E[94] + x*(E[95])))))));
+    const double dh0 = E[89] + x*(2.0*E[90] + x*(3.0*E[91] + x*(4.0*E[92] + x*(5.0*E[93] + x*(6.0*E[94] + x*(7.0*E[95]))))));
+    const double h1 = E[96] + x*(E[97]);
+    const double dh1 = E[97];
+    const double h2 = E[98];
+    const double h3 = E[99];
     d[0] = dh0 + dh1*RARUD;
     d[1] = h1 + h2*2.0*RARUD + h3*3.0*RARUD*RARUD;
     return h0 + h1*RARUD + h2*RARUD*RARUD + h3*RARUD*RARUD*RARUD;
 }
 
-inline double CYDTD([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR) {
-    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-    const double h0 = static_cast<double>(C[98] + xl*(C[99] + xl*(C[100] + xl*(C[101] + xl*(C[102] + xl*(C[103] + xl*(C[104] + xl*(C[105] + xl*(C[106])))))))));
-    const double h1 = static_cast<double>(C[112] + xl*(xl*(C[110] + xl*(C[107]))));
-    const double h2 = static_cast<double>(C[113] + xl*(C[109] + xl*(C[108])));
-    const double h3 = static_cast<double>(C[114] + xl*(C[111]));
-    const double h4 = static_cast<double>(C[115]);
-    const double h5 = static_cast<double>(C[116]);
+inline double CYDTD([[maybe_unused]] const double* E, double RAL, double DELESR) {
+    [[maybe_unused]] const double x = RAL - (0.610865);
+    const double h0 = E[100] + x*(E[101] + x*(E[102] + x*(E[103] + x*(E[104] + x*(E[105] + x*(E[106] + x*(E[107] + x*(E[108]))))))));
+    const double h1 = E[109] + x*(E[110] + x*(E[111] + x*(E[112])));
+    const double h2 = E[113] + x*(E[114] + x*(E[115]));
+    const double h3 = E[116] + x*(E[117]);
+    const double h4 = E[118];
+    const double h5 = E[119];
     return h0 + h1*DELESR + h2*DELESR*DELESR + h3*DELESR*DELESR*DELESR + h4*DELESR*DELESR*DELESR*DELESR + h5*DELESR*DELESR*DELESR*DELESR*DELESR;
 }
 
-inline double CYDTD_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR, double* d) {
-    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-    [[maybe_unused]] const double x = static_cast<double>(xl);
-    const double h0 = static_cast<double>(C[98] + xl*(C[99] + xl*(C[100] + xl*(C[101] + xl*(C[102] + xl*(C[103] + xl*(C[104] + xl*(C[105] + xl*(C[106])))))))));
-    const double dh0 = c[99] + x*(2.0*c[100] + x*(3.0*c[101] + x*(4.0*c[102] + x*(5.0*c[103] + x*(6.0*c[104] + x*(7.0*c[105] + x*(8.0*c[106])))))));
-    const double h1 = static_cast<double>(C[112] + xl*(xl*(C[110] + xl*(C[107]))));
-    const double dh1 = x*(2.0*c[110] + x*(3.0*c[107]));
-    const double h2 = static_cast<double>(C[113] + xl*(C[109] + xl*(C[108])));
-    const double dh2 = c[109] + x*(2.0*c[108]);
-    const double h3 = static_cast<double>(C[114] + xl*(C[111]));
-    const double dh3 = c[111];
-    const double h4 = static_cast<double>(C[115]);
-    const double h5 = static_cast<double>(C[116]);
+inline double CYDTD_d([[maybe_unused]] const double* E, double RAL, double DELESR, double* d) {
+    [[maybe_unused]] const double x = RAL - (0.610865);
+    const double h0 = E[100] + x*(E[101] + x*(E[102] + x*(E[103] + x*(E[104] + x*(E[105] + x*(E[106] + x*(E[107] + x*(E[108]))))))));
+    const double dh0 = E[101] + x*(2.0*E[102] + x*(3.0*E[103] + x*(4.0*E[104] + x*(5.0*E[105] + x*(6.0*E[106] + x*(7.0*E[107] + x*(8.0*E[108])))))));
+    const double h1 = E[109] + x*(E[110] + x*(E[111] + x*(E[112])));
+    const double dh1 = E[110] + x*(2.0*E[111] + x*(3.0*E[112]));
+    const double h2 = E[113] + x*(E[114] + x*(E[115]));
+    const double dh2 = E[114] + x*(2.0*E[115]);
+    const double h3 = E[116] + x*(E[117]);
+    const double dh3 = E[117];
+    const double h4 = E[118];
+    const double h5 = E[119];
     d[0] = dh0 + dh1*DELESR + dh2*DELESR*DELESR + dh3*DELESR*DELESR*DELESR;
     d[1] = h1 + h2*2.0*DELESR + h3*3.0*DELESR*DELESR + h4*4.0*DELESR*DELESR*DELESR + h5*5.0*DELESR*DELESR*DELESR*DELESR;
     return h0 + h1*DELESR + h2*DELESR*DELESR + h3*DELESR*DELESR*DELESR + h4*DELESR*DELESR*DELESR*DELESR + h5*DELESR*DELESR*DELESR*DELESR*DELESR;
 }
 
-inline double CML1([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double RABET) {
-    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-    const double h0 = static_cast<double>(C[117] + xl*(C[118] + xl*(C[119] + xl*(C[120] + xl*(C[121] + xl*(C[122] + xl*(C[123] + xl*(C[124]))))))));
-    const double h1 = static_cast<double>(C[126] + xl*(C[125]));
-    const double h2 = static_cast<double>(C[127]);
-    const double h3 = static_cast<double>(C[128]);
+inline double CML1([[maybe_unused]] const double* E, double RAL, double RABET) {
+    [[maybe_unused]] const double x = RAL - (0.610865);
+    const double h0 = E[120] + x*(E[121] + x*(E[122] + x*(E[123] + x*(E[124] + x*(E[125] + x*(E[126] + x*(E[127])))))));
+    const double h1 = E[128] + x*(E[129]);
+    const double h2 = E[130];
+    const double h3 = E[131];
     return h0 + h1*RABET + h2*RABET*RABET + h3*RABET*RABET*RABET;
 }
 
-inline double CML1_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double RABET, double* d) {
-    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-    [[maybe_unused]] const double x = static_cast<double>(xl);
-    const double h0 = static_cast<double>(C[117] + xl*(C[118] + xl*(C[119] + xl*(C[120] + xl*(C[121] + xl*(C[122] + xl*(C[123] + xl*(C[124]))))))));
-    const double dh0 = c[118] + x*(2.0*c[119] + x*(3.0*c[120] + x*(4.0*c[121] + x*(5.0*c[122] + x*(6.0*c[123] + x*(7.0*c[124]))))));
-    const double h1 = static_cast<double>(C[126] + xl*(C[125]));
-    const double dh1 = c[125];
-    const double h2 = static_cast<double>(C[127]);
-    const double h3 = static_cast<double>(C[128]);
+inline double CML1_d([[maybe_unused]] const double* E, double RAL, double RABET, double* d) {
+    [[maybe_unused]] const double x = RAL - (0.610865);
+    const double h0 = E[120] + x*(E[121] + x*(E[122] + x*(E[123] + x*(E[124] + x*(E[125] + x*(E[126] + x*(E[127])))))));
+    const double dh0 = E[121] + x*(2.0*E[122] + x*(3.0*E[123] + x*(4.0*E[124] + x*(5.0*E[125] + x*(6.0*E[126] + x*(7.0*E[127]))))));
+    const double h1 = E[128] + x*(E[129]);
+    const double dh1 = E[129];
+    const double h2 = E[130];
+    const double h3 = E[131];
     d[0] = dh0 + dh1*RABET;
     d[1] = h1 + h2*2.0*RABET + h3*3.0*RABET*RABET;
     return h0 + h1*RABET + h2*RABET*RABET + h3*RABET*RABET*RABET;
 }
 
-inline double CMLP([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL) {
+inline double CMLP([[maybe_unused]] const double* E, double RAL) {
     if ((RAL <= 0.29671)) {  // listing: RAL .LT. 0.29671
-        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-        const double h0 = static_cast<double>(C[129] + xl*(C[130] + xl*(C[131] + xl*(C[132] + xl*(C[133] + xl*(C[134] + xl*(C[135] + xl*(C[136] + xl*(C[137])))))))));
+        [[maybe_unused]] const double x = RAL - (-0.026178);
+        const double h0 = E[132] + x*(E[133] + x*(E[134] + x*(E[135] + x*(E[136] + x*(E[137] + x*(E[138] + x*(E[139] + x*(E[140]))))))));
         return h0;
     }
     if ((RAL > 0.29671) && (RAL <= 0.34907)) {  // listing: (RAL .GE. 0.29671) .AND. (RAL .LT. 0.34907)
-        [[maybe_unused]] const double x = RAL - (0.29671001);
-        const double h0 = c[138] + x*(c[139] + x*(c[140] + x*(c[141])));
+        [[maybe_unused]] const double x = RAL - (0.32289);
+        const double h0 = E[141] + x*(E[142] + x*(E[143] + x*(E[144])));
         return h0;
     }
     if ((RAL > 0.34907)) {  // listing: RAL .GE. 0.34907
-        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-        const double h0 = static_cast<double>(C[142] + xl*(C[143] + xl*(C[144] + xl*(C[145] + xl*(C[146] + xl*(C[147]))))));
+        [[maybe_unused]] const double x = RAL - (0.959933);
+        const double h0 = E[145] + x*(E[146] + x*(E[147] + x*(E[148] + x*(E[149] + x*(E[150])))));
         return h0;
     }
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CMLP_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double* d) {
+inline double CMLP_d([[maybe_unused]] const double* E, double RAL, double* d) {
     if ((RAL <= 0.29671)) {
-        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-        [[maybe_unused]] const double x = static_cast<double>(xl);
-        const double h0 = static_cast<double>(C[129] + xl*(C[130] + xl*(C[131] + xl*(C[132] + xl*(C[133] + xl*(C[134] + xl*(C[135] + xl*(C[136] + xl*(C[137])))))))));
-        const double dh0 = c[130] + x*(2.0*c[131] + x*(3.0*c[132] + x*(4.0*c[133] + x*(5.0*c[134] + x*(6.0*c[135] + x*(7.0*c[136] + x*(8.0*c[137])))))));
+        [[maybe_unused]] const double x = RAL - (-0.026178);
+        const double h0 = E[132] + x*(E[133] + x*(E[134] + x*(E[135] + x*(E[136] + x*(E[137] + x*(E[138] + x*(E[139] + x*(E[140]))))))));
+        const double dh0 = E[133] + x*(2.0*E[134] + x*(3.0*E[135] + x*(4.0*E[136] + x*(5.0*E[137] + x*(6.0*E[138] + x*(7.0*E[139] + x*(8.0*E[140])))))));
         d[0] = dh0;
         return h0;
     }
     if ((RAL > 0.29671) && (RAL <= 0.34907)) {
-        [[maybe_unused]] const double x = RAL - (0.29671001);
-        const double h0 = c[138] + x*(c[139] + x*(c[140] + x*(c[141])));
-        const double dh0 = c[139] + x*(2.0*c[140] + x*(3.0*c[141]));
+        [[maybe_unused]] const double x = RAL - (0.32289);
+        const double h0 = E[141] + x*(E[142] + x*(E[143] + x*(E[144])));
+        const double dh0 = E[142] + x*(2.0*E[143] + x*(3.0*E[144]));
         d[0] = dh0;
         return h0;
     }
     if ((RAL > 0.34907)) {
-        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-        [[maybe_unused]] const double x = static_cast<double>(xl);
-        const double h0 = static_cast<double>(C[142] + xl*(C[143] + xl*(C[144] + xl*(C[145] + xl*(C[146] + xl*(C[147]))))));
-        const double dh0 = c[143] + x*(2.0*c[144] + x*(3.0*c[145] + x*(4.0*c[146] + x*(5.0*c[147]))));
+        [[maybe_unused]] const double x = RAL - (0.959933);
+        const double h0 = E[145] + x*(E[146] + x*(E[147] + x*(E[148] + x*(E[149] + x*(E[150])))));
+        const double dh0 = E[146] + x*(2.0*E[147] + x*(3.0*E[148] + x*(4.0*E[149] + x*(5.0*E[150]))));
         d[0] = dh0;
         return h0;
     }
@@ -374,46 +362,44 @@ inline double CMLP_d([[maybe_unused]] const double* c, [[maybe_unused]] const lo
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CMLR([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL) {
+inline double CMLR([[maybe_unused]] const double* E, double RAL) {
     if ((RAL <= 0.7854)) {  // listing: RAL .LT. 0.7854
-        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-        const double h0 = static_cast<double>(C[148] + xl*(C[149] + xl*(C[150] + xl*(C[151] + xl*(C[152] + xl*(C[153] + xl*(C[154] + xl*(C[155] + xl*(C[156])))))))));
+        [[maybe_unused]] const double x = RAL - (0.218167);
+        const double h0 = E[151] + x*(E[152] + x*(E[153] + x*(E[154] + x*(E[155] + x*(E[156] + x*(E[157] + x*(E[158] + x*(E[159]))))))));
         return h0;
     }
     if ((RAL > 0.7854) && (RAL <= 0.87266)) {  // listing: (RAL .GE. 0.7854) .AND. (RAL .LE. 0.87266)
-        [[maybe_unused]] const double x = RAL - (0.7853999734);
-        const double h0 = c[157] + x*(c[158] + x*(c[159] + x*(c[160])));
+        [[maybe_unused]] const double x = RAL - (0.82903);
+        const double h0 = E[160] + x*(E[161] + x*(E[162] + x*(E[163])));
         return h0;
     }
     if ((RAL > 0.87266)) {  // listing: RAL .GT. 0.87266
-        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-        const double h0 = static_cast<double>(C[161] + xl*(C[162] + xl*(C[163] + xl*(C[164] + xl*(C[165] + xl*(xl*(C[166] + xl*(xl*(xl*(C[167]))))))))));
+        [[maybe_unused]] const double x = RAL - (1.221728);
+        const double h0 = E[164] + x*(E[165] + x*(E[166] + x*(E[167] + x*(E[168] + x*(E[169] + x*(E[170] + x*(E[171] + x*(E[172] + x*(E[173])))))))));
         return h0;
     }
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CMLR_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double* d) {
+inline double CMLR_d([[maybe_unused]] const double* E, double RAL, double* d) {
     if ((RAL <= 0.7854)) {
-        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-        [[maybe_unused]] const double x = static_cast<double>(xl);
-        const double h0 = static_cast<double>(C[148] + xl*(C[149] + xl*(C[150] + xl*(C[151] + xl*(C[152] + xl*(C[153] + xl*(C[154] + xl*(C[155] + xl*(C[156])))))))));
-        const double dh0 = c[149] + x*(2.0*c[150] + x*(3.0*c[151] + x*(4.0*c[152] + x*(5.0*c[153] + x*(6.0*c[154] + x*(7.0*c[155] + x*(8.0*c[156])))))));
+        [[maybe_unused]] const double x = RAL - (0.218167);
+        const double h0 = E[151] + x*(E[152] + x*(E[153] + x*(E[154] + x*(E[155] + x*(E[156] + x*(E[157] + x*(E[158] + x*(E[159]))))))));
+        const double dh0 = E[152] + x*(2.0*E[153] + x*(3.0*E[154] + x*(4.0*E[155] + x*(5.0*E[156] + x*(6.0*E[157] + x*(7.0*E[158] + x*(8.0*E[159])))))));
         d[0] = dh0;
         return h0;
     }
     if ((RAL > 0.7854) && (RAL <= 0.87266)) {
-        [[maybe_unused]] const double x = RAL - (0.7853999734);
-        const double h0 = c[157] + x*(c[158] + x*(c[159] + x*(c[160])));
-        const double dh0 = c[158] + x*(2.0*c[159] + x*(3.0*c[160]));
+        [[maybe_unused]] const double x = RAL - (0.82903);
+        const double h0 = E[160] + x*(E[161] + x*(E[162] + x*(E[163])));
+        const double dh0 = E[161] + x*(2.0*E[162] + x*(3.0*E[163]));
         d[0] = dh0;
         return h0;
     }
     if ((RAL > 0.87266)) {
-        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-        [[maybe_unused]] const double x = static_cast<double>(xl);
-        const double h0 = static_cast<double>(C[161] + xl*(C[162] + xl*(C[163] + xl*(C[164] + xl*(C[165] + xl*(xl*(C[166] + xl*(xl*(xl*(C[167]))))))))));
-        const double dh0 = c[162] + x*(2.0*c[163] + x*(3.0*c[164] + x*(4.0*c[165] + x*(x*(6.0*c[166] + x*(x*(x*(9.0*c[167]))))))));
+        [[maybe_unused]] const double x = RAL - (1.221728);
+        const double h0 = E[164] + x*(E[165] + x*(E[166] + x*(E[167] + x*(E[168] + x*(E[169] + x*(E[170] + x*(E[171] + x*(E[172] + x*(E[173])))))))));
+        const double dh0 = E[165] + x*(2.0*E[166] + x*(3.0*E[167] + x*(4.0*E[168] + x*(5.0*E[169] + x*(6.0*E[170] + x*(7.0*E[171] + x*(8.0*E[172] + x*(9.0*E[173]))))))));
         d[0] = dh0;
         return h0;
     }
@@ -421,113 +407,110 @@ inline double CMLR_d([[maybe_unused]] const double* c, [[maybe_unused]] const lo
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CLDAD([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR) {
-    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-    const double h0 = static_cast<double>(C[168] + xl*(C[169] + xl*(C[170] + xl*(C[171] + xl*(C[172] + xl*(C[173] + xl*(C[174] + xl*(C[175]))))))));
-    const double h1 = static_cast<double>(C[177] + xl*(C[176]));
+inline double CLDAD([[maybe_unused]] const double* E, double RAL, double DELESR) {
+    [[maybe_unused]] const double x = RAL - (0.610865);
+    const double h0 = E[174] + x*(E[175] + x*(E[176] + x*(E[177] + x*(E[178] + x*(E[179] + x*(E[180] + x*(E[181])))))));
+    const double h1 = E[182] + x*(E[183]);
     return h0 + h1*DELESR;
 }
 
-inline double CLDAD_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR, double* d) {
-    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-    [[maybe_unused]] const double x = static_cast<double>(xl);
-    const double h0 = static_cast<double>(C[168] + xl*(C[169] + xl*(C[170] + xl*(C[171] + xl*(C[172] + xl*(C[173] + xl*(C[174] + xl*(C[175]))))))));
-    const double dh0 = c[169] + x*(2.0*c[170] + x*(3.0*c[171] + x*(4.0*c[172] + x*(5.0*c[173] + x*(6.0*c[174] + x*(7.0*c[175]))))));
-    const double h1 = static_cast<double>(C[177] + xl*(C[176]));
-    const double dh1 = c[176];
+inline double CLDAD_d([[maybe_unused]] const double* E, double RAL, double DELESR, double* d) {
+    [[maybe_unused]] const double x = RAL - (0.610865);
+    const double h0 = E[174] + x*(E[175] + x*(E[176] + x*(E[177] + x*(E[178] + x*(E[179] + x*(E[180] + x*(E[181])))))));
+    const double dh0 = E[175] + x*(2.0*E[176] + x*(3.0*E[177] + x*(4.0*E[178] + x*(5.0*E[179] + x*(6.0*E[180] + x*(7.0*E[181]))))));
+    const double h1 = E[182] + x*(E[183]);
+    const double dh1 = E[183];
     d[0] = dh0 + dh1*DELESR;
     d[1] = h1;
     return h0 + h1*DELESR;
 }
 
-inline double CLDRD([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double RARUD) {
-    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-    const double h0 = static_cast<double>(C[178] + xl*(C[179] + xl*(C[180] + xl*(C[181] + xl*(C[182] + xl*(C[183] + xl*(C[184] + xl*(C[185]))))))));
-    const double h1 = static_cast<double>(C[187] + xl*(C[186]));
-    const double h2 = static_cast<double>(C[188]);
-    const double h3 = static_cast<double>(C[189]);
+inline double CLDRD([[maybe_unused]] const double* E, double RAL, double RARUD) {
+    [[maybe_unused]] const double x = RAL - (0.610865);
+    const double h0 = E[184] + x*(E[185] + x*(E[186] + x*(E[187] + x*(E[188] + x*(E[189] + x*(E[190] + x*(E[191])))))));
+    const double h1 = E[192] + x*(E[193]);
+    const double h2 = E[194];
+    const double h3 = E[195];
     return h0 + h1*RARUD + h2*RARUD*RARUD + h3*RARUD*RARUD*RARUD;
 }
 
-inline double CLDRD_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double RARUD, double* d) {
-    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-    [[maybe_unused]] const double x = static_cast<double>(xl);
-    const double h0 = static_cast<double>(C[178] + xl*(C[179] + xl*(C[180] + xl*(C[181] + xl*(C[182] + xl*(C[183] + xl*(C[184] + xl*(C[185]))))))));
-    const double dh0 = c[179] + x*(2.0*c[180] + x*(3.0*c[181] + x*(4.0*c[182] + x*(5.0*c[183] + x*(6.0*c[184] + x*(7.0*c[185]))))));
-    const double h1 = static_cast<double>(C[187] + xl*(C[186]));
-    const double dh1 = c[186];
-    const double h2 = static_cast<double>(C[188]);
-    const double h3 = static_cast<double>(C[189]);
+inline double CLDRD_d([[maybe_unused]] const double* E, double RAL, double RARUD, double* d) {
+    [[maybe_unused]] const double x = RAL - (0.610865);
+    const double h0 = E[184] + x*(E[185] + x*(E[186] + x*(E[187] + x*(E[188] + x*(E[189] + x*(E[190] + x*(E[191])))))));
+    const double dh0 = E[185] + x*(2.0*E[186] + x*(3.0*E[187] + x*(4.0*E[188] + x*(5.0*E[189] + x*(6.0*E[190] + x*(7.0*E[191]))))));
+    const double h1 = E[192] + x*(E[193]);
+    const double dh1 = E[193];
+    const double h2 = E[194];
+    const double h3 = E[195];
     d[0] = dh0 + dh1*RARUD;
     d[1] = h1 + h2*2.0*RARUD + h3*3.0*RARUD*RARUD;
     return h0 + h1*RARUD + h2*RARUD*RARUD + h3*RARUD*RARUD*RARUD;
 }
 
-inline double CLDTD([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR) {
-    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-    const double h0 = static_cast<double>(C[190] + xl*(C[191] + xl*(C[192] + xl*(C[193] + xl*(C[194] + xl*(C[195] + xl*(C[196] + xl*(C[197] + xl*(C[198])))))))));
-    const double h1 = static_cast<double>(C[204] + xl*(xl*(C[202] + xl*(C[199]))));
-    const double h2 = static_cast<double>(C[205] + xl*(C[201] + xl*(C[200])));
-    const double h3 = static_cast<double>(C[206] + xl*(C[203]));
-    const double h4 = static_cast<double>(C[207]);
-    const double h5 = static_cast<double>(C[208]);
+inline double CLDTD([[maybe_unused]] const double* E, double RAL, double DELESR) {
+    [[maybe_unused]] const double x = RAL - (0.610865);
+    const double h0 = E[196] + x*(E[197] + x*(E[198] + x*(E[199] + x*(E[200] + x*(E[201] + x*(E[202] + x*(E[203] + x*(E[204]))))))));
+    const double h1 = E[205] + x*(E[206] + x*(E[207] + x*(E[208])));
+    const double h2 = E[209] + x*(E[210] + x*(E[211]));
+    const double h3 = E[212] + x*(E[213]);
+    const double h4 = E[214];
+    const double h5 = E[215];
     return h0 + h1*DELESR + h2*DELESR*DELESR + h3*DELESR*DELESR*DELESR + h4*DELESR*DELESR*DELESR*DELESR + h5*DELESR*DELESR*DELESR*DELESR*DELESR;
 }
 
-inline double CLDTD_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR, double* d) {
-    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-    [[maybe_unused]] const double x = static_cast<double>(xl);
-    const double h0 = static_cast<double>(C[190] + xl*(C[191] + xl*(C[192] + xl*(C[193] + xl*(C[194] + xl*(C[195] + xl*(C[196] + xl*(C[197] + xl*(C[198])))))))));
-    const double dh0 = c[191] + x*(2.0*c[192] + x*(3.0*c[193] + x*(4.0*c[194] + x*(5.0*c[195] + x*(6.0*c[196] + x*(7.0*c[197] + x*(8.0*c[198])))))));
-    const double h1 = static_cast<double>(C[204] + xl*(xl*(C[202] + xl*(C[199]))));
-    const double dh1 = x*(2.0*c[202] + x*(3.0*c[199]));
-    const double h2 = static_cast<double>(C[205] + xl*(C[201] + xl*(C[200])));
-    const double dh2 = c[201] + x*(2.0*c[200]);
-    const double h3 = static_cast<double>(C[206] + xl*(C[203]));
-    const double dh3 = c[203];
-    const double h4 = static_cast<double>(C[207]);
-    const double h5 = static_cast<double>(C[208]);
+inline double CLDTD_d([[maybe_unused]] const double* E, double RAL, double DELESR, double* d) {
+    [[maybe_unused]] const double x = RAL - (0.610865);
+    const double h0 = E[196] + x*(E[197] + x*(E[198] + x*(E[199] + x*(E[200] + x*(E[201] + x*(E[202] + x*(E[203] + x*(E[204]))))))));
+    const double dh0 = E[197] + x*(2.0*E[198] + x*(3.0*E[199] + x*(4.0*E[200] + x*(5.0*E[201] + x*(6.0*E[202] + x*(7.0*E[203] + x*(8.0*E[204])))))));
+    const double h1 = E[205] + x*(E[206] + x*(E[207] + x*(E[208])));
+    const double dh1 = E[206] + x*(2.0*E[207] + x*(3.0*E[208]));
+    const double h2 = E[209] + x*(E[210] + x*(E[211]));
+    const double dh2 = E[210] + x*(2.0*E[211]);
+    const double h3 = E[212] + x*(E[213]);
+    const double dh3 = E[213];
+    const double h4 = E[214];
+    const double h5 = E[215];
     d[0] = dh0 + dh1*DELESR + dh2*DELESR*DELESR + dh3*DELESR*DELESR*DELESR;
     d[1] = h1 + h2*2.0*DELESR + h3*3.0*DELESR*DELESR + h4*4.0*DELESR*DELESR*DELESR + h5*5.0*DELESR*DELESR*DELESR*DELESR;
     return h0 + h1*DELESR + h2*DELESR*DELESR + h3*DELESR*DELESR*DELESR + h4*DELESR*DELESR*DELESR*DELESR + h5*DELESR*DELESR*DELESR*DELESR*DELESR;
 }
 
-inline double DCLB([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL) {
+inline double DCLB([[maybe_unused]] const double* E, double RAL) {
     if ((RAL < 0.0)) {  // listing: RAL .LT. 0.0
-        [[maybe_unused]] const double x = RAL;
-        const double h0 = c[209];
+        [[maybe_unused]] const double x = RAL - (-0.174533);
+        const double h0 = E[216];
         return h0;
     }
     if ((RAL >= 0.0) && (RAL < 0.209434)) {  // listing: (RAL .GE. 0.0) .AND. (RAL .LE. 0.209434)
-        [[maybe_unused]] const double x = RAL;
-        const double h0 = c[210] + x*(x*(c[211] + x*(c[212])));
+        [[maybe_unused]] const double x = RAL - (0.104717);
+        const double h0 = E[217] + x*(E[218] + x*(E[219] + x*(E[220])));
         return h0;
     }
     if ((RAL >= 0.209434)) {  // listing: RAL .GT. 0.209434
-        [[maybe_unused]] const double x = RAL;
-        const double h0 = c[213];
+        [[maybe_unused]] const double x = RAL - (0.890115);
+        const double h0 = E[221];
         return h0;
     }
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double DCLB_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double* d) {
+inline double DCLB_d([[maybe_unused]] const double* E, double RAL, double* d) {
     if ((RAL < 0.0)) {
-        [[maybe_unused]] const double x = RAL;
-        const double h0 = c[209];
+        [[maybe_unused]] const double x = RAL - (-0.174533);
+        const double h0 = E[216];
         d[0] = 0.0;
         return h0;
     }
     if ((RAL >= 0.0) && (RAL < 0.209434)) {
-        [[maybe_unused]] const double x = RAL;
-        const double h0 = c[210] + x*(x*(c[211] + x*(c[212])));
-        const double dh0 = x*(2.0*c[211] + x*(3.0*c[212]));
+        [[maybe_unused]] const double x = RAL - (0.104717);
+        const double h0 = E[217] + x*(E[218] + x*(E[219] + x*(E[220])));
+        const double dh0 = E[218] + x*(2.0*E[219] + x*(3.0*E[220]));
         d[0] = dh0;
         return h0;
     }
     if ((RAL >= 0.209434)) {
-        [[maybe_unused]] const double x = RAL;
-        const double h0 = c[213];
+        [[maybe_unused]] const double x = RAL - (0.890115);
+        const double h0 = E[221];
         d[0] = 0.0;
         return h0;
     }
@@ -535,70 +518,66 @@ inline double DCLB_d([[maybe_unused]] const double* c, [[maybe_unused]] const lo
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CMM1([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR) {
-    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-    const double h0 = static_cast<double>(C[214] + xl*(C[215] + xl*(C[216] + xl*(C[217] + xl*(C[218] + xl*(C[219] + xl*(C[220] + xl*(C[221]))))))));
-    const double h1 = static_cast<double>(C[223] + xl*(C[222]));
-    const double h2 = static_cast<double>(C[224]);
-    const double h3 = static_cast<double>(C[225]);
+inline double CMM1([[maybe_unused]] const double* E, double RAL, double DELESR) {
+    [[maybe_unused]] const double x = RAL - (0.610865);
+    const double h0 = E[222] + x*(E[223] + x*(E[224] + x*(E[225] + x*(E[226] + x*(E[227] + x*(E[228] + x*(E[229])))))));
+    const double h1 = E[230] + x*(E[231]);
+    const double h2 = E[232];
+    const double h3 = E[233];
     return h0 + h1*DELESR + h2*DELESR*DELESR + h3*DELESR*DELESR*DELESR;
 }
 
-inline double CMM1_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR, double* d) {
-    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-    [[maybe_unused]] const double x = static_cast<double>(xl);
-    const double h0 = static_cast<double>(C[214] + xl*(C[215] + xl*(C[216] + xl*(C[217] + xl*(C[218] + xl*(C[219] + xl*(C[220] + xl*(C[221]))))))));
-    const double dh0 = c[215] + x*(2.0*c[216] + x*(3.0*c[217] + x*(4.0*c[218] + x*(5.0*c[219] + x*(6.0*c[220] + x*(7.0*c[221]))))));
-    const double h1 = static_cast<double>(C[223] + xl*(C[222]));
-    const double dh1 = c[222];
-    const double h2 = static_cast<double>(C[224]);
-    const double h3 = static_cast<double>(C[225]);
+inline double CMM1_d([[maybe_unused]] const double* E, double RAL, double DELESR, double* d) {
+    [[maybe_unused]] const double x = RAL - (0.610865);
+    const double h0 = E[222] + x*(E[223] + x*(E[224] + x*(E[225] + x*(E[226] + x*(E[227] + x*(E[228] + x*(E[229])))))));
+    const double dh0 = E[223] + x*(2.0*E[224] + x*(3.0*E[225] + x*(4.0*E[226] + x*(5.0*E[227] + x*(6.0*E[228] + x*(7.0*E[229]))))));
+    const double h1 = E[230] + x*(E[231]);
+    const double dh1 = E[231];
+    const double h2 = E[232];
+    const double h3 = E[233];
     d[0] = dh0 + dh1*DELESR;
     d[1] = h1 + h2*2.0*DELESR + h3*3.0*DELESR*DELESR;
     return h0 + h1*DELESR + h2*DELESR*DELESR + h3*DELESR*DELESR*DELESR;
 }
 
-inline double CMMQ_OLD([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL) {
+inline double CMMQ_OLD([[maybe_unused]] const double* E, double RAL) {
     if ((RAL < 0.25307)) {  // listing: RAL .LE. 0.25307
-        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-        const double h0 = static_cast<double>(C[226] + xl*(C[227] + xl*(C[228] + xl*(C[229] + xl*(C[230] + xl*(C[231] + xl*(C[232] + xl*(C[233] + xl*(C[234] + xl*(C[235]))))))))));
+        [[maybe_unused]] const double x = RAL - (-0.047998);
+        const double h0 = E[234] + x*(E[235] + x*(E[236] + x*(E[237] + x*(E[238] + x*(E[239] + x*(E[240] + x*(E[241] + x*(E[242] + x*(E[243])))))))));
         return h0;
     }
     if ((RAL >= 0.25307) && (RAL <= 0.29671)) {  // listing: (RAL .GT. 0.25307) .AND. (RAL .LT. 0.29671)
-        [[maybe_unused]] const long double xl = static_cast<long double>(RAL) - 0.2530699968L;
-        const double h0 = static_cast<double>(C[236] + xl*(C[237] + xl*(C[238] + xl*(C[239]))));
+        [[maybe_unused]] const double x = RAL - (0.27489);
+        const double h0 = E[244] + x*(E[245] + x*(E[246] + x*(E[247])));
         return h0;
     }
     if ((RAL > 0.29671)) {  // listing: RAL .GE. .29671
-        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-        const double h0 = static_cast<double>(C[240] + xl*(C[241] + xl*(C[242] + xl*(C[243] + xl*(C[244] + xl*(C[245] + xl*(C[246])))))));
+        [[maybe_unused]] const double x = RAL - (0.933753);
+        const double h0 = E[248] + x*(E[249] + x*(E[250] + x*(E[251] + x*(E[252] + x*(E[253] + x*(E[254]))))));
         return h0;
     }
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CMMQ_OLD_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double* d) {
+inline double CMMQ_OLD_d([[maybe_unused]] const double* E, double RAL, double* d) {
     if ((RAL < 0.25307)) {
-        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-        [[maybe_unused]] const double x = static_cast<double>(xl);
-        const double h0 = static_cast<double>(C[226] + xl*(C[227] + xl*(C[228] + xl*(C[229] + xl*(C[230] + xl*(C[231] + xl*(C[232] + xl*(C[233] + xl*(C[234] + xl*(C[235]))))))))));
-        const double dh0 = c[227] + x*(2.0*c[228] + x*(3.0*c[229] + x*(4.0*c[230] + x*(5.0*c[231] + x*(6.0*c[232] + x*(7.0*c[233] + x*(8.0*c[234] + x*(9.0*c[235]))))))));
+        [[maybe_unused]] const double x = RAL - (-0.047998);
+        const double h0 = E[234] + x*(E[235] + x*(E[236] + x*(E[237] + x*(E[238] + x*(E[239] + x*(E[240] + x*(E[241] + x*(E[242] + x*(E[243])))))))));
+        const double dh0 = E[235] + x*(2.0*E[236] + x*(3.0*E[237] + x*(4.0*E[238] + x*(5.0*E[239] + x*(6.0*E[240] + x*(7.0*E[241] + x*(8.0*E[242] + x*(9.0*E[243]))))))));
         d[0] = dh0;
         return h0;
     }
     if ((RAL >= 0.25307) && (RAL <= 0.29671)) {
-        [[maybe_unused]] const long double xl = static_cast<long double>(RAL) - 0.2530699968L;
-        [[maybe_unused]] const double x = static_cast<double>(xl);
-        const double h0 = static_cast<double>(C[236] + xl*(C[237] + xl*(C[238] + xl*(C[239]))));
-        const double dh0 = c[237] + x*(2.0*c[238] + x*(3.0*c[239]));
+        [[maybe_unused]] const double x = RAL - (0.27489);
+        const double h0 = E[244] + x*(E[245] + x*(E[246] + x*(E[247])));
+        const double dh0 = E[245] + x*(2.0*E[246] + x*(3.0*E[247]));
         d[0] = dh0;
         return h0;
     }
     if ((RAL > 0.29671)) {
-        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-        [[maybe_unused]] const double x = static_cast<double>(xl);
-        const double h0 = static_cast<double>(C[240] + xl*(C[241] + xl*(C[242] + xl*(C[243] + xl*(C[244] + xl*(C[245] + xl*(C[246])))))));
-        const double dh0 = c[241] + x*(2.0*c[242] + x*(3.0*c[243] + x*(4.0*c[244] + x*(5.0*c[245] + x*(6.0*c[246])))));
+        [[maybe_unused]] const double x = RAL - (0.933753);
+        const double h0 = E[248] + x*(E[249] + x*(E[250] + x*(E[251] + x*(E[252] + x*(E[253] + x*(E[254]))))));
+        const double dh0 = E[249] + x*(2.0*E[250] + x*(3.0*E[251] + x*(4.0*E[252] + x*(5.0*E[253] + x*(6.0*E[254])))));
         d[0] = dh0;
         return h0;
     }
@@ -606,75 +585,73 @@ inline double CMMQ_OLD_d([[maybe_unused]] const double* c, [[maybe_unused]] cons
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CMN1([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double RABET, double DELESR) {
-    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-    const double h0 = static_cast<double>(C[247] + xl*(C[248] + xl*(C[249] + xl*(C[250] + xl*(C[251] + xl*(C[252] + xl*(C[253] + xl*(C[254] + xl*(C[255] + xl*(C[256]))))))))));
-    const double h1 = static_cast<double>(C[268] + xl*(C[266]));
-    const double h2 = static_cast<double>(xl*(xl*((C[261] + C[262]))));
-    const double h3 = static_cast<double>(C[263] + xl*(C[257]));
-    const double h4 = static_cast<double>(C[267] + xl*(C[258] + xl*(C[260])));
-    const double h5 = static_cast<double>(C[264] + xl*(xl*(C[259])));
-    const double h6 = static_cast<double>(C[265]);
+inline double CMN1([[maybe_unused]] const double* E, double RAL, double RABET, double DELESR) {
+    [[maybe_unused]] const double x = RAL - (0.610865);
+    const double h0 = E[255] + x*(E[256] + x*(E[257] + x*(E[258] + x*(E[259] + x*(E[260] + x*(E[261] + x*(E[262] + x*(E[263] + x*(E[264])))))))));
+    const double h1 = E[265] + x*(E[266]);
+    const double h2 = E[267] + x*(E[268] + x*(E[269]));
+    const double h3 = E[270] + x*(E[271]);
+    const double h4 = E[272] + x*(E[273] + x*(E[274]));
+    const double h5 = E[275] + x*(E[276] + x*(E[277]));
+    const double h6 = E[278];
     return h0 + h1*DELESR + h2*DELESR*DELESR + h3*RABET + h4*RABET*DELESR + h5*RABET*RABET + h6*RABET*RABET*RABET;
 }
 
-inline double CMN1_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double RABET, double DELESR, double* d) {
-    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-    [[maybe_unused]] const double x = static_cast<double>(xl);
-    const double h0 = static_cast<double>(C[247] + xl*(C[248] + xl*(C[249] + xl*(C[250] + xl*(C[251] + xl*(C[252] + xl*(C[253] + xl*(C[254] + xl*(C[255] + xl*(C[256]))))))))));
-    const double dh0 = c[248] + x*(2.0*c[249] + x*(3.0*c[250] + x*(4.0*c[251] + x*(5.0*c[252] + x*(6.0*c[253] + x*(7.0*c[254] + x*(8.0*c[255] + x*(9.0*c[256]))))))));
-    const double h1 = static_cast<double>(C[268] + xl*(C[266]));
-    const double dh1 = c[266];
-    const double h2 = static_cast<double>(xl*(xl*((C[261] + C[262]))));
-    const double dh2 = x*(2.0*(c[261] + c[262]));
-    const double h3 = static_cast<double>(C[263] + xl*(C[257]));
-    const double dh3 = c[257];
-    const double h4 = static_cast<double>(C[267] + xl*(C[258] + xl*(C[260])));
-    const double dh4 = c[258] + x*(2.0*c[260]);
-    const double h5 = static_cast<double>(C[264] + xl*(xl*(C[259])));
-    const double dh5 = x*(2.0*c[259]);
-    const double h6 = static_cast<double>(C[265]);
+inline double CMN1_d([[maybe_unused]] const double* E, double RAL, double RABET, double DELESR, double* d) {
+    [[maybe_unused]] const double x = RAL - (0.610865);
+    const double h0 = E[255] + x*(E[256] + x*(E[257] + x*(E[258] + x*(E[259] + x*(E[260] + x*(E[261] + x*(E[262] + x*(E[263] + x*(E[264])))))))));
+    const double dh0 = E[256] + x*(2.0*E[257] + x*(3.0*E[258] + x*(4.0*E[259] + x*(5.0*E[260] + x*(6.0*E[261] + x*(7.0*E[262] + x*(8.0*E[263] + x*(9.0*E[264]))))))));
+    const double h1 = E[265] + x*(E[266]);
+    const double dh1 = E[266];
+    const double h2 = E[267] + x*(E[268] + x*(E[269]));
+    const double dh2 = E[268] + x*(2.0*E[269]);
+    const double h3 = E[270] + x*(E[271]);
+    const double dh3 = E[271];
+    const double h4 = E[272] + x*(E[273] + x*(E[274]));
+    const double dh4 = E[273] + x*(2.0*E[274]);
+    const double h5 = E[275] + x*(E[276] + x*(E[277]));
+    const double dh5 = E[276] + x*(2.0*E[277]);
+    const double h6 = E[278];
     d[0] = dh0 + dh1*DELESR + dh2*DELESR*DELESR + dh3*RABET + dh4*RABET*DELESR + dh5*RABET*RABET;
     d[1] = h3 + h4*DELESR + h5*2.0*RABET + h6*3.0*RABET*RABET;
     d[2] = h1 + h2*2.0*DELESR + h4*RABET;
     return h0 + h1*DELESR + h2*DELESR*DELESR + h3*RABET + h4*RABET*DELESR + h5*RABET*RABET + h6*RABET*RABET*RABET;
 }
 
-inline double CNDRD([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double RBETA, double RARUD, double DELESR) {
-    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-    const double h0 = static_cast<double>(C[269] + xl*(C[270] + xl*(C[271] + xl*(C[272] + xl*(C[273] + xl*(C[274] + xl*(C[275] + xl*(C[276] + xl*(C[277])))))))));
-    const double h1 = static_cast<double>(xl*(C[278]));
-    const double h2 = static_cast<double>(C[289] + xl*(C[285]));
-    const double h3 = static_cast<double>(C[284]);
-    const double h4 = static_cast<double>(C[290]);
-    const double h5 = static_cast<double>(C[291]);
-    const double h6 = static_cast<double>((C[280] + C[286]) + xl*(C[281]));
-    const double h7 = static_cast<double>(C[282] + xl*(C[279]));
-    const double h8 = static_cast<double>(C[283]);
-    const double h9 = static_cast<double>(C[287]);
-    const double h10 = static_cast<double>(C[288]);
+inline double CNDRD([[maybe_unused]] const double* E, double RAL, double RBETA, double RARUD, double DELESR) {
+    [[maybe_unused]] const double x = RAL - (0.610865);
+    const double h0 = E[279] + x*(E[280] + x*(E[281] + x*(E[282] + x*(E[283] + x*(E[284] + x*(E[285] + x*(E[286] + x*(E[287]))))))));
+    const double h1 = E[288] + x*(E[289]);
+    const double h2 = E[290] + x*(E[291]);
+    const double h3 = E[292];
+    const double h4 = E[293];
+    const double h5 = E[294];
+    const double h6 = E[295] + x*(E[296]);
+    const double h7 = E[297] + x*(E[298]);
+    const double h8 = E[299];
+    const double h9 = E[300];
+    const double h10 = E[301];
     return h0 + h1*DELESR + h2*RARUD + h3*RARUD*DELESR + h4*RARUD*RARUD + h5*RARUD*RARUD*RARUD + h6*RBETA + h7*RBETA*DELESR + h8*RBETA*RARUD + h9*RBETA*RBETA + h10*RBETA*RBETA*RBETA;
 }
 
-inline double CNDRD_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double RBETA, double RARUD, double DELESR, double* d) {
-    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-    [[maybe_unused]] const double x = static_cast<double>(xl);
-    const double h0 = static_cast<double>(C[269] + xl*(C[270] + xl*(C[271] + xl*(C[272] + xl*(C[273] + xl*(C[274] + xl*(C[275] + xl*(C[276] + xl*(C[277])))))))));
-    const double dh0 = c[270] + x*(2.0*c[271] + x*(3.0*c[272] + x*(4.0*c[273] + x*(5.0*c[274] + x*(6.0*c[275] + x*(7.0*c[276] + x*(8.0*c[277])))))));
-    const double h1 = static_cast<double>(xl*(C[278]));
-    const double dh1 = c[278];
-    const double h2 = static_cast<double>(C[289] + xl*(C[285]));
-    const double dh2 = c[285];
-    const double h3 = static_cast<double>(C[284]);
-    const double h4 = static_cast<double>(C[290]);
-    const double h5 = static_cast<double>(C[291]);
-    const double h6 = static_cast<double>((C[280] + C[286]) + xl*(C[281]));
-    const double dh6 = c[281];
-    const double h7 = static_cast<double>(C[282] + xl*(C[279]));
-    const double dh7 = c[279];
-    const double h8 = static_cast<double>(C[283]);
-    const double h9 = static_cast<double>(C[287]);
-    const double h10 = static_cast<double>(C[288]);
+inline double CNDRD_d([[maybe_unused]] const double* E, double RAL, double RBETA, double RARUD, double DELESR, double* d) {
+    [[maybe_unused]] const double x = RAL - (0.610865);
+    const double h0 = E[279] + x*(E[280] + x*(E[281] + x*(E[282] + x*(E[283] + x*(E[284] + x*(E[285] + x*(E[286] + x*(E[287]))))))));
+    const double dh0 = E[280] + x*(2.0*E[281] + x*(3.0*E[282] + x*(4.0*E[283] + x*(5.0*E[284] + x*(6.0*E[285] + x*(7.0*E[286] + x*(8.0*E[287])))))));
+    const double h1 = E[288] + x*(E[289]);
+    const double dh1 = E[289];
+    const double h2 = E[290] + x*(E[291]);
+    const double dh2 = E[291];
+    const double h3 = E[292];
+    const double h4 = E[293];
+    const double h5 = E[294];
+    const double h6 = E[295] + x*(E[296]);
+    const double dh6 = E[296];
+    const double h7 = E[297] + x*(E[298]);
+    const double dh7 = E[298];
+    const double h8 = E[299];
+    const double h9 = E[300];
+    const double h10 = E[301];
     d[0] = dh0 + dh1*DELESR + dh2*RARUD + dh6*RBETA + dh7*RBETA*DELESR;
     d[1] = h6 + h7*DELESR + h8*RARUD + h9*2.0*RBETA + h10*3.0*RBETA*RBETA;
     d[2] = h2 + h3*DELESR + h4*2.0*RARUD + h5*3.0*RARUD*RARUD + h8*RBETA;
@@ -682,66 +659,64 @@ inline double CNDRD_d([[maybe_unused]] const double* c, [[maybe_unused]] const l
     return h0 + h1*DELESR + h2*RARUD + h3*RARUD*DELESR + h4*RARUD*RARUD + h5*RARUD*RARUD*RARUD + h6*RBETA + h7*RBETA*DELESR + h8*RBETA*RARUD + h9*RBETA*RBETA + h10*RBETA*RBETA*RBETA;
 }
 
-inline double CNDAD([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double DAILA) {
-    [[maybe_unused]] const double x = RAL;
-    const double h0 = c[292] + x*(c[293] + x*(c[294] + x*(c[295] + x*(c[296] + x*(c[297] + x*(c[298]))))));
-    const double h1 = x*(c[299]);
-    const double h2 = c[300];
+inline double CNDAD([[maybe_unused]] const double* E, double RAL, double DAILA) {
+    [[maybe_unused]] const double x = RAL - (0.610865);
+    const double h0 = E[302] + x*(E[303] + x*(E[304] + x*(E[305] + x*(E[306] + x*(E[307] + x*(E[308]))))));
+    const double h1 = E[309] + x*(E[310]);
+    const double h2 = E[311];
     return h0 + h1*DAILA + h2*DAILA*DAILA*DAILA;
 }
 
-inline double CNDAD_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double DAILA, double* d) {
-    [[maybe_unused]] const double x = RAL;
-    const double h0 = c[292] + x*(c[293] + x*(c[294] + x*(c[295] + x*(c[296] + x*(c[297] + x*(c[298]))))));
-    const double dh0 = c[293] + x*(2.0*c[294] + x*(3.0*c[295] + x*(4.0*c[296] + x*(5.0*c[297] + x*(6.0*c[298])))));
-    const double h1 = x*(c[299]);
-    const double dh1 = c[299];
-    const double h2 = c[300];
+inline double CNDAD_d([[maybe_unused]] const double* E, double RAL, double DAILA, double* d) {
+    [[maybe_unused]] const double x = RAL - (0.610865);
+    const double h0 = E[302] + x*(E[303] + x*(E[304] + x*(E[305] + x*(E[306] + x*(E[307] + x*(E[308]))))));
+    const double dh0 = E[303] + x*(2.0*E[304] + x*(3.0*E[305] + x*(4.0*E[306] + x*(5.0*E[307] + x*(6.0*E[308])))));
+    const double h1 = E[309] + x*(E[310]);
+    const double dh1 = E[310];
+    const double h2 = E[311];
     d[0] = dh0 + dh1*DAILA;
     d[1] = h1 + h2*3.0*DAILA*DAILA;
     return h0 + h1*DAILA + h2*DAILA*DAILA*DAILA;
 }
 
-inline double CMNP([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL) {
+inline double CMNP([[maybe_unused]] const double* E, double RAL) {
     if ((RAL <= 0.55851)) {  // listing: RAL .LT. 0.55851
-        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-        const double h0 = static_cast<double>(C[301] + xl*(C[302] + xl*(C[303] + xl*(C[304] + xl*(C[305] + xl*(C[306] + xl*(C[307] + xl*(C[308] + xl*(C[309] + xl*(C[310]))))))))));
+        [[maybe_unused]] const double x = RAL - (0.104722);
+        const double h0 = E[312] + x*(E[313] + x*(E[314] + x*(E[315] + x*(E[316] + x*(E[317] + x*(E[318] + x*(E[319] + x*(E[320] + x*(E[321])))))))));
         return h0;
     }
     if ((RAL > 0.55851) && (RAL < 0.61087)) {  // listing: (RAL .GE. 0.55851) .AND. (RAL .LE. 0.61087)
-        [[maybe_unused]] const double x = RAL - (0.55851);
-        const double h0 = c[311] + x*(c[312] + x*(c[313] + x*(c[314])));
+        [[maybe_unused]] const double x = RAL - (0.58469);
+        const double h0 = E[322] + x*(E[323] + x*(E[324] + x*(E[325])));
         return h0;
     }
     if ((RAL >= 0.61087)) {  // listing: RAL .GT. 0.61087
-        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-        const double h0 = static_cast<double>(C[315] + xl*(C[316] + xl*(C[317] + xl*(C[318] + xl*(C[319] + xl*(C[320] + xl*(xl*(C[321] + xl*(xl*(C[322]))))))))));
+        [[maybe_unused]] const double x = RAL - (1.090833);
+        const double h0 = E[326] + x*(E[327] + x*(E[328] + x*(E[329] + x*(E[330] + x*(E[331] + x*(E[332] + x*(E[333] + x*(E[334] + x*(E[335])))))))));
         return h0;
     }
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CMNP_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double* d) {
+inline double CMNP_d([[maybe_unused]] const double* E, double RAL, double* d) {
     if ((RAL <= 0.55851)) {
-        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-        [[maybe_unused]] const double x = static_cast<double>(xl);
-        const double h0 = static_cast<double>(C[301] + xl*(C[302] + xl*(C[303] + xl*(C[304] + xl*(C[305] + xl*(C[306] + xl*(C[307] + xl*(C[308] + xl*(C[309] + xl*(C[310]))))))))));
-        const double dh0 = c[302] + x*(2.0*c[303] + x*(3.0*c[304] + x*(4.0*c[305] + x*(5.0*c[306] + x*(6.0*c[307] + x*(7.0*c[308] + x*(8.0*c[309] + x*(9.0*c[310]))))))));
+        [[maybe_unused]] const double x = RAL - (0.104722);
+        const double h0 = E[312] + x*(E[313] + x*(E[314] + x*(E[315] + x*(E[316] + x*(E[317] + x*(E[318] + x*(E[319] + x*(E[320] + x*(E[321])))))))));
+        const double dh0 = E[313] + x*(2.0*E[314] + x*(3.0*E[315] + x*(4.0*E[316] + x*(5.0*E[317] + x*(6.0*E[318] + x*(7.0*E[319] + x*(8.0*E[320] + x*(9.0*E[321]))))))));
         d[0] = dh0;
         return h0;
     }
     if ((RAL > 0.55851) && (RAL < 0.61087)) {
-        [[maybe_unused]] const double x = RAL - (0.55851);
-        const double h0 = c[311] + x*(c[312] + x*(c[313] + x*(c[314])));
-        const double dh0 = c[312] + x*(2.0*c[313] + x*(3.0*c[314]));
+        [[maybe_unused]] const double x = RAL - (0.58469);
+        const double h0 = E[322] + x*(E[323] + x*(E[324] + x*(E[325])));
+        const double dh0 = E[323] + x*(2.0*E[324] + x*(3.0*E[325]));
         d[0] = dh0;
         return h0;
     }
     if ((RAL >= 0.61087)) {
-        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-        [[maybe_unused]] const double x = static_cast<double>(xl);
-        const double h0 = static_cast<double>(C[315] + xl*(C[316] + xl*(C[317] + xl*(C[318] + xl*(C[319] + xl*(C[320] + xl*(xl*(C[321] + xl*(xl*(C[322]))))))))));
-        const double dh0 = c[316] + x*(2.0*c[317] + x*(3.0*c[318] + x*(4.0*c[319] + x*(5.0*c[320] + x*(x*(7.0*c[321] + x*(x*(9.0*c[322]))))))));
+        [[maybe_unused]] const double x = RAL - (1.090833);
+        const double h0 = E[326] + x*(E[327] + x*(E[328] + x*(E[329] + x*(E[330] + x*(E[331] + x*(E[332] + x*(E[333] + x*(E[334] + x*(E[335])))))))));
+        const double dh0 = E[327] + x*(2.0*E[328] + x*(3.0*E[329] + x*(4.0*E[330] + x*(5.0*E[331] + x*(6.0*E[332] + x*(7.0*E[333] + x*(8.0*E[334] + x*(9.0*E[335]))))))));
         d[0] = dh0;
         return h0;
     }
@@ -749,67 +724,66 @@ inline double CMNP_d([[maybe_unused]] const double* c, [[maybe_unused]] const lo
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CMNR([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL) {
+inline double CMNR([[maybe_unused]] const double* E, double RAL) {
     if ((RAL <= -0.069813)) {  // listing: RAL .LE. -0.069813
-        [[maybe_unused]] const double x = RAL;
-        const double h0 = c[323];
+        [[maybe_unused]] const double x = RAL - (-0.209439);
+        const double h0 = E[336];
         return h0;
     }
     if ((RAL > -0.069813) && (RAL < 0.0)) {  // listing: (RAL .GT. -0.069813) .AND. (RAL .LT. 0.0)
-        [[maybe_unused]] const double x = RAL - (-0.0698129982);
-        const double h0 = c[324] + x*(x*(c[325] + x*(c[326])));
+        [[maybe_unused]] const double x = RAL - (-0.034907);
+        const double h0 = E[337] + x*(E[338] + x*(E[339] + x*(E[340])));
         return h0;
     }
     if ((RAL >= 0.0) && (RAL <= 0.78539801)) {  // listing: (RAL .GE. 0.0) .AND. (RAL .LE. 0.78539801)
-        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-        const double h0 = static_cast<double>(C[327] + xl*(C[328] + xl*(C[329] + xl*(C[330] + xl*(C[331] + xl*(C[332] + xl*(C[333] + xl*(C[334]))))))));
+        [[maybe_unused]] const double x = RAL - (0.392699);
+        const double h0 = E[341] + x*(E[342] + x*(E[343] + x*(E[344] + x*(E[345] + x*(E[346] + x*(E[347] + x*(E[348])))))));
         return h0;
     }
     if ((RAL > 0.78539801) && (RAL <= 0.95993102)) {  // listing: (RAL .GT. 0.78539801) .AND. (RAL .LT. 0.95993102)
-        [[maybe_unused]] const double x = RAL - (0.78539801);
-        const double h0 = c[335] + x*(c[336] + x*(c[337] + x*(c[338])));
+        [[maybe_unused]] const double x = RAL - (0.872665);
+        const double h0 = E[349] + x*(E[350] + x*(E[351] + x*(E[352])));
         return h0;
     }
     if ((RAL > 0.95993102)) {  // listing: RAL .GE. 0.95993102 (the ELSE branch)
-        [[maybe_unused]] const double x = RAL;
-        const double h0 = c[339];
+        [[maybe_unused]] const double x = RAL - (1.265364);
+        const double h0 = E[353];
         return h0;
     }
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CMNR_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double* d) {
+inline double CMNR_d([[maybe_unused]] const double* E, double RAL, double* d) {
     if ((RAL <= -0.069813)) {
-        [[maybe_unused]] const double x = RAL;
-        const double h0 = c[323];
+        [[maybe_unused]] const double x = RAL - (-0.209439);
+        const double h0 = E[336];
         d[0] = 0.0;
         return h0;
     }
     if ((RAL > -0.069813) && (RAL < 0.0)) {
-        [[maybe_unused]] const double x = RAL - (-0.0698129982);
-        const double h0 = c[324] + x*(x*(c[325] + x*(c[326])));
-        const double dh0 = x*(2.0*c[325] + x*(3.0*c[326]));
+        [[maybe_unused]] const double x = RAL - (-0.034907);
+        const double h0 = E[337] + x*(E[338] + x*(E[339] + x*(E[340])));
+        const double dh0 = E[338] + x*(2.0*E[339] + x*(3.0*E[340]));
         d[0] = dh0;
         return h0;
     }
     if ((RAL >= 0.0) && (RAL <= 0.78539801)) {
-        [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-        [[maybe_unused]] const double x = static_cast<double>(xl);
-        const double h0 = static_cast<double>(C[327] + xl*(C[328] + xl*(C[329] + xl*(C[330] + xl*(C[331] + xl*(C[332] + xl*(C[333] + xl*(C[334]))))))));
-        const double dh0 = c[328] + x*(2.0*c[329] + x*(3.0*c[330] + x*(4.0*c[331] + x*(5.0*c[332] + x*(6.0*c[333] + x*(7.0*c[334]))))));
+        [[maybe_unused]] const double x = RAL - (0.392699);
+        const double h0 = E[341] + x*(E[342] + x*(E[343] + x*(E[344] + x*(E[345] + x*(E[346] + x*(E[347] + x*(E[348])))))));
+        const double dh0 = E[342] + x*(2.0*E[343] + x*(3.0*E[344] + x*(4.0*E[345] + x*(5.0*E[346] + x*(6.0*E[347] + x*(7.0*E[348]))))));
         d[0] = dh0;
         return h0;
     }
     if ((RAL > 0.78539801) && (RAL <= 0.95993102)) {
-        [[maybe_unused]] const double x = RAL - (0.78539801);
-        const double h0 = c[335] + x*(c[336] + x*(c[337] + x*(c[338])));
-        const double dh0 = c[336] + x*(2.0*c[337] + x*(3.0*c[338]));
+        [[maybe_unused]] const double x = RAL - (0.872665);
+        const double h0 = E[349] + x*(E[350] + x*(E[351] + x*(E[352])));
+        const double dh0 = E[350] + x*(2.0*E[351] + x*(3.0*E[352]));
         d[0] = dh0;
         return h0;
     }
     if ((RAL > 0.95993102)) {
-        [[maybe_unused]] const double x = RAL;
-        const double h0 = c[339];
+        [[maybe_unused]] const double x = RAL - (1.265364);
+        const double h0 = E[353];
         d[0] = 0.0;
         return h0;
     }
@@ -817,64 +791,62 @@ inline double CMNR_d([[maybe_unused]] const double* c, [[maybe_unused]] const lo
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CNDTD([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR) {
-    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-    const double h0 = static_cast<double>(C[340] + xl*(C[341] + xl*(C[342] + xl*(C[343] + xl*(C[344] + xl*(C[345] + xl*(C[346])))))));
-    const double h1 = static_cast<double>(C[348] + xl*(C[347]));
-    const double h2 = static_cast<double>(C[349]);
+inline double CNDTD([[maybe_unused]] const double* E, double RAL, double DELESR) {
+    [[maybe_unused]] const double x = RAL - (0.610865);
+    const double h0 = E[354] + x*(E[355] + x*(E[356] + x*(E[357] + x*(E[358] + x*(E[359] + x*(E[360]))))));
+    const double h1 = E[361] + x*(E[362]);
+    const double h2 = E[363];
     return h0 + h1*DELESR + h2*DELESR*DELESR;
 }
 
-inline double CNDTD_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double RAL, double DELESR, double* d) {
-    [[maybe_unused]] const long double xl = static_cast<long double>(RAL);
-    [[maybe_unused]] const double x = static_cast<double>(xl);
-    const double h0 = static_cast<double>(C[340] + xl*(C[341] + xl*(C[342] + xl*(C[343] + xl*(C[344] + xl*(C[345] + xl*(C[346])))))));
-    const double dh0 = c[341] + x*(2.0*c[342] + x*(3.0*c[343] + x*(4.0*c[344] + x*(5.0*c[345] + x*(6.0*c[346])))));
-    const double h1 = static_cast<double>(C[348] + xl*(C[347]));
-    const double dh1 = c[347];
-    const double h2 = static_cast<double>(C[349]);
+inline double CNDTD_d([[maybe_unused]] const double* E, double RAL, double DELESR, double* d) {
+    [[maybe_unused]] const double x = RAL - (0.610865);
+    const double h0 = E[354] + x*(E[355] + x*(E[356] + x*(E[357] + x*(E[358] + x*(E[359] + x*(E[360]))))));
+    const double dh0 = E[355] + x*(2.0*E[356] + x*(3.0*E[357] + x*(4.0*E[358] + x*(5.0*E[359] + x*(6.0*E[360])))));
+    const double h1 = E[361] + x*(E[362]);
+    const double dh1 = E[362];
+    const double h2 = E[363];
     d[0] = dh0 + dh1*DELESR;
     d[1] = h1 + h2*2.0*DELESR;
     return h0 + h1*DELESR + h2*DELESR*DELESR;
 }
 
-inline double EPA02S([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double BETA) {
+inline double EPA02S([[maybe_unused]] const double* E, double BETA) {
     if ((BETA < -1.0)) {  // listing: BETA .LT. -1.0
-        [[maybe_unused]] const double x = BETA;
-        const double h0 = c[350];
+        [[maybe_unused]] const double x = BETA - (-15.5);
+        const double h0 = E[364];
         return h0;
     }
     if ((BETA >= -1.0) && (BETA <= 1.0)) {  // listing: (BETA .GE. -1.0) .AND. (BETA .LE. 1.0)
-        [[maybe_unused]] const long double xl = static_cast<long double>(BETA) - (-1.0L);
-        const double h0 = static_cast<double>(C[351] + xl*(xl*(C[352] + xl*(C[353]))));
+        [[maybe_unused]] const double x = BETA - (0.0);
+        const double h0 = E[365] + x*(E[366] + x*(E[367] + x*(E[368])));
         return h0;
     }
     if ((BETA > 1.0)) {  // listing: BETA .GT. 1.0
-        [[maybe_unused]] const double x = BETA;
-        const double h0 = c[354];
+        [[maybe_unused]] const double x = BETA - (15.5);
+        const double h0 = E[369];
         return h0;
     }
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double EPA02S_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double BETA, double* d) {
+inline double EPA02S_d([[maybe_unused]] const double* E, double BETA, double* d) {
     if ((BETA < -1.0)) {
-        [[maybe_unused]] const double x = BETA;
-        const double h0 = c[350];
+        [[maybe_unused]] const double x = BETA - (-15.5);
+        const double h0 = E[364];
         d[0] = 0.0;
         return h0;
     }
     if ((BETA >= -1.0) && (BETA <= 1.0)) {
-        [[maybe_unused]] const long double xl = static_cast<long double>(BETA) - (-1.0L);
-        [[maybe_unused]] const double x = static_cast<double>(xl);
-        const double h0 = static_cast<double>(C[351] + xl*(xl*(C[352] + xl*(C[353]))));
-        const double dh0 = x*(2.0*c[352] + x*(3.0*c[353]));
+        [[maybe_unused]] const double x = BETA - (0.0);
+        const double h0 = E[365] + x*(E[366] + x*(E[367] + x*(E[368])));
+        const double dh0 = E[366] + x*(2.0*E[367] + x*(3.0*E[368]));
         d[0] = dh0;
         return h0;
     }
     if ((BETA > 1.0)) {
-        [[maybe_unused]] const double x = BETA;
-        const double h0 = c[354];
+        [[maybe_unused]] const double x = BETA - (15.5);
+        const double h0 = E[369];
         d[0] = 0.0;
         return h0;
     }
@@ -882,43 +854,42 @@ inline double EPA02S_d([[maybe_unused]] const double* c, [[maybe_unused]] const 
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double EPA02L([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double BETA) {
+inline double EPA02L([[maybe_unused]] const double* E, double BETA) {
     if ((BETA < -5.0)) {  // listing: BETA .LT. -5.0
-        [[maybe_unused]] const double x = BETA;
-        const double h0 = c[355];
+        [[maybe_unused]] const double x = BETA - (-17.5);
+        const double h0 = E[370];
         return h0;
     }
     if ((BETA >= -5.0) && (BETA <= 5.0)) {  // listing: (BETA .GE. -5.0) .AND. (BETA .LE. 5.0)
-        [[maybe_unused]] const long double xl = static_cast<long double>(BETA) - (-5.0L);
-        const double h0 = static_cast<double>(C[356] + xl*(xl*(C[357] + xl*(C[358]))));
+        [[maybe_unused]] const double x = BETA - (0.0);
+        const double h0 = E[371] + x*(E[372] + x*(E[373] + x*(E[374])));
         return h0;
     }
     if ((BETA > 5.0)) {  // listing: BETA .GT. 5.0
-        [[maybe_unused]] const double x = BETA;
-        const double h0 = c[359];
+        [[maybe_unused]] const double x = BETA - (17.5);
+        const double h0 = E[375];
         return h0;
     }
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double EPA02L_d([[maybe_unused]] const double* c, [[maybe_unused]] const long double* C, double BETA, double* d) {
+inline double EPA02L_d([[maybe_unused]] const double* E, double BETA, double* d) {
     if ((BETA < -5.0)) {
-        [[maybe_unused]] const double x = BETA;
-        const double h0 = c[355];
+        [[maybe_unused]] const double x = BETA - (-17.5);
+        const double h0 = E[370];
         d[0] = 0.0;
         return h0;
     }
     if ((BETA >= -5.0) && (BETA <= 5.0)) {
-        [[maybe_unused]] const long double xl = static_cast<long double>(BETA) - (-5.0L);
-        [[maybe_unused]] const double x = static_cast<double>(xl);
-        const double h0 = static_cast<double>(C[356] + xl*(xl*(C[357] + xl*(C[358]))));
-        const double dh0 = x*(2.0*c[357] + x*(3.0*c[358]));
+        [[maybe_unused]] const double x = BETA - (0.0);
+        const double h0 = E[371] + x*(E[372] + x*(E[373] + x*(E[374])));
+        const double dh0 = E[372] + x*(2.0*E[373] + x*(3.0*E[374]));
         d[0] = dh0;
         return h0;
     }
     if ((BETA > 5.0)) {
-        [[maybe_unused]] const double x = BETA;
-        const double h0 = c[359];
+        [[maybe_unused]] const double x = BETA - (17.5);
+        const double h0 = E[375];
         d[0] = 0.0;
         return h0;
     }

@@ -20,8 +20,7 @@ void ModelVariant::use_candidate(std::string_view ambiguity, std::string_view so
     std::string text;
     for (const auto& cand : generated::kLiteralCandidates) {
         if (ambiguity == cand.ambiguity && source == cand.source) {
-            slots[cand.slot] = cand.value;
-            slots_long[cand.slot] = std::strtold(cand.text, nullptr);
+            literals[cand.slot] = std::strtold(cand.text, nullptr);
             text += (text.empty() ? "" : ", ") + std::string(cand.text);
             found = true;
         }
@@ -49,10 +48,7 @@ std::vector<std::string> variant_names() {
 }
 
 void ModelVariant::round_literals_to_single() {
-    for (std::size_t i = 0; i < slots.size(); ++i) {
-        slots[i] = static_cast<float>(slots[i]);
-        slots_long[i] = static_cast<float>(slots[i]);
-    }
+    for (auto& l : literals) l = static_cast<float>(l);
     for (BumpParams* b : {&cyrb, &cnrb}) {
         for (double* v : {&b->amplitude, &b->alpha_start, &b->alpha_end, &b->alpha_peak, &b->beta_start, &b->beta_end,
                           &b->beta_peak, &b->guard_alpha_min, &b->guard_beta_min, &b->guard_beta_max}) {

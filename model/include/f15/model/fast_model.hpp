@@ -1,6 +1,8 @@
 #pragma once
 // The fast form of the model: double precision, Horner evaluation, the same piece selection as
 // the reference, and the exact Jacobian of F with respect to the 8 states and the 8 parameters.
+#include <array>
+
 #include "f15/model/types.hpp"
 #include "f15/model/variant.hpp"
 
@@ -16,6 +18,8 @@ public:
     explicit FastModel(ModelVariant variant = ModelVariant{});
 
     const ModelVariant& variant() const { return variant_; }
+    // The variant's literals re-expanded about each piece's middle, as the families read them.
+    const std::array<double, generated::kExpandedCount>& expanded_literals() const { return expanded_; }
 
     // F(U, PAR) in the listing's units. Inputs are not validated here (see domain.hpp): the
     // analysis calls this in its inner loops on states it has already checked.
@@ -28,6 +32,7 @@ public:
 
 private:
     ModelVariant variant_;
+    std::array<double, generated::kExpandedCount> expanded_;
 };
 
 }  // namespace f15::model

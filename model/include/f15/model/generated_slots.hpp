@@ -18,10 +18,8 @@ struct SlotInfo {
     const char* ambiguity;  // "" when unambiguous
 };
 extern const std::array<SlotInfo, kSlotCount> kSlotInfo;
-// The chosen (printed) values, in slot order.
-extern const std::array<double, kSlotCount> kDefaultSlots;
-// The same literals as long double, for the pieces evaluated in extended precision.
-extern const std::array<long double, kSlotCount> kDefaultSlotsLong;
+// The chosen (printed) values in slot order, as long double from their decimal text.
+extern const std::array<long double, kSlotCount> kDefaultLiterals;
 
 // A numeric rejected candidate of the spec's ambiguity table, and the slot it replaces
 // (an ambiguity that covers several literals has one row per literal).
@@ -34,6 +32,11 @@ struct LiteralCandidate {
 };
 inline constexpr std::size_t kCandidateCount = 22;
 extern const std::array<LiteralCandidate, kCandidateCount> kLiteralCandidates;
+
+// The literals re-expanded about each piece's middle, as the fast form's families read them.
+inline constexpr std::size_t kExpandedCount = 376;
+// Fills E[kExpandedCount] from the literal table C (long double, as printed or overridden).
+void expand_literals(const long double* C, double* E);
 
 // Where the piecewise families switch pieces (RAL in rad, BETA in deg), as printed.
 struct Breakpoint {

@@ -31,9 +31,9 @@ struct ModelVariant {
     std::string name = "mcdonnell_1990";
     PitchDampingFit cmq = PitchDampingFit::mcdonnell_new;
     ThrustInput thrust = ThrustInput::per_engine;
-    std::array<double, generated::kSlotCount> slots = generated::kDefaultSlots;
-    // The same literals in long double (from their decimal text), for ill-conditioned pieces.
-    std::array<long double, generated::kSlotCount> slots_long = generated::kDefaultSlotsLong;
+    // Every printed literal of the polynomial families (long double, from its decimal text), in
+    // the order of generated::kSlotInfo.
+    std::array<long double, generated::kSlotCount> literals = generated::kDefaultLiterals;
     BumpParams cyrb, cnrb;
     std::vector<AppliedOverride> overrides;
 
