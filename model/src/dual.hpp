@@ -1,16 +1,16 @@
 #pragma once
-// Forward-mode dual number over the 16 model inputs (8 states, then 8 parameters). Used only for
-// the assembly and the equations of motion; the coefficient families supply exact partials of
-// their own, so a dual never runs through a polynomial.
+// Forward-mode dual number over N inputs. The fast form's Jacobian uses two small ones: N = 9 for
+// the aerodynamic coefficients (alpha, beta, p, q, r, V, elevator, rudder, aileron) and N = 6 for
+// the thrust coefficients (V, both engines, both vector angles, total thrust); the coefficient
+// families supply exact partials of their own, so no dual ever runs through a polynomial.
 #include <Eigen/Core>
 #include <cmath>
 
 namespace f15::model::detail {
 
-inline constexpr int kInputs = 16;
-using Gradient = Eigen::Matrix<double, kInputs, 1>;
-
+template <int N>
 struct Dual {
+    using Gradient = Eigen::Matrix<double, N, 1>;
     double v = 0.0;
     Gradient g = Gradient::Zero();
 
@@ -24,33 +24,40 @@ struct Dual {
     }
 };
 
-inline Dual operator+(const Dual& a, const Dual& b) { return {a.v + b.v, a.g + b.g}; }
-inline Dual operator-(const Dual& a, const Dual& b) { return {a.v - b.v, a.g - b.g}; }
-inline Dual operator-(const Dual& a) { return {-a.v, -a.g}; }
-inline Dual operator*(const Dual& a, const Dual& b) { return {a.v * b.v, b.v * a.g + a.v * b.g}; }
-inline Dual operator/(const Dual& a, const Dual& b) {
+template <int N> Dual<N> operator+(const Dual<N>& a, const Dual<N>& b) { return {a.v + b.v, a.g + b.g}; }
+template <int N> Dual<N> operator-(const Dual<N>& a, const Dual<N>& b) { return {a.v - b.v, a.g - b.g}; }
+template <int N> Dual<N> operator-(const Dual<N>& a) { return {-a.v, -a.g}; }
+template <int N> Dual<N> operator*(const Dual<N>& a, const Dual<N>& b) { return {a.v * b.v, b.v * a.g + a.v * b.g}; }
+template <int N> Dual<N> operator/(const Dual<N>& a, const Dual<N>& b) {
     const double inv = 1.0 / b.v;
     const double q = a.v * inv;
     return {q, (a.g - q * b.g) * inv};
 }
-inline Dual operator+(const Dual& a, double b) { return {a.v + b, a.g}; }
-inline Dual operator+(double a, const Dual& b) { return {a + b.v, b.g}; }
-inline Dual operator-(const Dual& a, double b) { return {a.v - b, a.g}; }
-inline Dual operator-(double a, const Dual& b) { return {a - b.v, -b.g}; }
-inline Dual operator*(const Dual& a, double b) { return {a.v * b, a.g * b}; }
-inline Dual operator*(double a, const Dual& b) { return {a * b.v, a * b.g}; }
-inline Dual operator/(const Dual& a, double b) { return {a.v / b, a.g / b}; }
+template <int N> Dual<N> operator+(const Dual<N>& a, double b) { return {a.v + b, a.g}; }
+template <int N> Dual<N> operator+(double a, const Dual<N>& b) { return {a + b.v, b.g}; }
+template <int N> Dual<N> operator-(const Dual<N>& a, double b) { return {a.v - b, a.g}; }
+template <int N> Dual<N> operator-(double a, const Dual<N>& b) { return {a - b.v, -b.g}; }
+template <int N> Dual<N> operator*(const Dual<N>& a, double b) { return {a.v * b, a.g * b}; }
+template <int N> Dual<N> operator*(double a, const Dual<N>& b) { return {a * b.v, a * b.g}; }
+template <int N> Dual<N> operator/(const Dual<N>& a, double b) { return {a.v / b, a.g / b}; }
+template <int N> Dual<N> operator/(double a, const Dual<N>& b) {
+    const double q = a / b.v;
+    return {q, (-q / b.v) * b.g};
+}
 
-inline Dual sin(const Dual& a) { return {std::sin(a.v), std::cos(a.v) * a.g}; }
-inline Dual cos(const Dual& a) { return {std::cos(a.v), -std::sin(a.v) * a.g}; }
+template <int N> Dual<N> sin(const Dual<N>& a) { return {std::sin(a.v), std::cos(a.v) * a.g}; }
+template <int N> Dual<N> cos(const Dual<N>& a) { return {std::cos(a.v), -std::sin(a.v) * a.g}; }
 // d|x|/dx = sign(x), 0 at 0. Every |.| of the model multiplies a factor that is 0 at the kink
 // (EPA02S/L at beta = 0, the rudder or aileron itself), so the product's derivative is exact.
-inline Dual abs(const Dual& a) {
+template <int N> Dual<N> abs(const Dual<N>& a) {
     const double s = a.v > 0.0 ? 1.0 : (a.v < 0.0 ? -1.0 : 0.0);
     return {std::abs(a.v), s * a.g};
 }
 
 inline double value(double x) { return x; }
-inline double value(const Dual& x) { return x.v; }
+template <int N> double value(const Dual<N>& x) { return x.v; }
+
+template <class T> struct is_dual : std::false_type {};
+template <int N> struct is_dual<Dual<N>> : std::true_type {};
 
 }  // namespace f15::model::detail

@@ -1,6 +1,8 @@
-// The fast form. One templated assembly serves both entry points: with T = double it is the plain
-// right-hand side; with T = Dual it carries the 16-input gradient (the families' own partials are
-// folded in by `family`, so no dual ever runs through a polynomial).
+// The fast form. The coefficient assembly is templated: with T = double it gives the plain
+// right-hand side; with small dual numbers it gives the coefficients' exact gradients (the
+// families' own partials are folded in by `family`, so no dual runs through a polynomial). The
+// Jacobian of the equations of motion is then written out by hand (eom_jacobian) and chained:
+// J = dF/dU|_C + dF/dC dC/d(U, PAR).
 #include "f15/model/fast_model.hpp"
 
 #include <array>
@@ -14,7 +16,10 @@ namespace f15::model {
 namespace {
 
 using detail::Dual;
+using detail::is_dual;
 using detail::value;
+using AeroDual = Dual<10>;   // alpha, beta, p, q, r, V/1000, elevator, rudder, aileron (+1 pad: SIMD width)
+using ThrustDual = Dual<6>;  // V/1000, left and right engine, pitch and yaw vector, total thrust
 namespace gen = generated;
 
 // Constants as printed (spec sections 3, 4, 7); DEGRAD is the listing's, not 180/pi.
@@ -38,7 +43,7 @@ auto family(const double* E, const A&... a) {
         return Fv(E, a...);
     } else {
         double d[sizeof...(A)];
-        Dual out(Fd(E, value(a)..., d));
+        std::common_type_t<A...> out(Fd(E, value(a)..., d));
         int i = 0;
         ((out.g += d[i++] * a.g), ...);
         return out;
@@ -53,7 +58,7 @@ T lift(double v, double dv, const T& a) {
         (void)a;
         return v;
     } else {
-        return Dual(v, dv * a.g);
+        return T(v, dv * a.g);
     }
 }
 
@@ -147,23 +152,24 @@ struct Totals {
     T CX, CY, CZ, CLM, CMM, CNM;
 };
 
-// COEFF: aerodynamic plus thrust coefficients (spec sections 8-10).
+// COEFF, aerodynamic part (spec section 8 and the aerodynamic half of section 9), from alpha, beta
+// (deg), p, q, r (rad/s), V/1000, elevator, rudder and aileron (deg).
 template <class T>
-Totals<T> coeff(const ModelVariant& var, const double* c, const std::array<T, 8>& U, const std::array<T, 8>& PAR) {
+Totals<T> aero_coeff(const ModelVariant& var, const double* c, const std::array<T, 9>& in) {
     using std::abs, detail::abs, std::sin, detail::sin, std::cos, detail::cos;
-    const T RAL = U[0] / DEGRAD;
-    const T& BETA = U[1];
+    const T RAL = in[0] / DEGRAD;
+    const T& BETA = in[1];
     const T RBETA = BETA / DEGRAD;
     const T RABET = abs(BETA) / DEGRAD;
-    const T VTRFPS = U[7] * 1000.0;
+    const T VTRFPS = in[5] * 1000.0;
     const T half_over_v = 0.5 / VTRFPS;
-    const T PB = U[2] * (BWING * half_over_v);
-    const T QB = U[3] * (CWING * half_over_v);
-    const T RB = U[4] * (BWING * half_over_v);
+    const T PB = in[2] * (BWING * half_over_v);
+    const T QB = in[3] * (CWING * half_over_v);
+    const T RB = in[4] * (BWING * half_over_v);
 
-    const T DELESR = PAR[0] / DEGRAD;
-    const T& DRUDD = PAR[1];
-    const T& DDA = PAR[2];
+    const T DELESR = in[6] / DEGRAD;
+    const T& DRUDD = in[7];
+    const T& DDA = in[8];
     const T RARUD = abs(DRUDD) / DEGRAD;
     const T DAILA = abs(DDA);
     const T DELEDD = 0.30 * DDA;
@@ -193,7 +199,7 @@ Totals<T> coeff(const ModelVariant& var, const double* c, const std::array<T, 8>
     } else {
         CMMQ = family<gen::CMMQ_OLD, gen::CMMQ_OLD_d>(c, RAL);
     }
-    const T CMM_AERO = family<gen::CMM1, gen::CMM1_d>(c, RAL, DELESR) + CMMQ * QB;
+    const T CMM = family<gen::CMM1, gen::CMM1_d>(c, RAL, DELESR) + CMMQ * QB;
     const T CMN = family<gen::CMN1, gen::CMN1_d>(c, RAL, RABET, DELESR) * family<gen::EPA02S, gen::EPA02S_d>(c, BETA) +
                   family<gen::CNDAD, gen::CNDAD_d>(c, RAL, DAILA) * DDA +
                   family<gen::CNDRD, gen::CNDRD_d>(c, RAL, RBETA, RARUD, DELESR) * (DRUDD * (DRFLX3 * EPA43)) +
@@ -201,15 +207,25 @@ Totals<T> coeff(const ModelVariant& var, const double* c, const std::array<T, 8>
                   family<gen::CMNP, gen::CMNP_d>(c, RAL) * PB + family<gen::CMNR, gen::CMNR_d>(c, RAL) * RB +
                   DCNB * BETA + bump(var.cnrb, RAL, RBETA);
 
-    // Thrust. Per engine, or (ICP = 8) total thrust split about the left-minus-right difference.
-    T ENGPA = PAR[3], ENGSA = PAR[4];
+    // Stability-axis lift and drag rotated into body axes (spec section 9).
+    const T SA = sin(RAL), CA = cos(RAL);
+    return {CFZ * SA - CFX * CA, CFY, -(CFZ * CA + CFX * SA), CML, CMM, CMN};
+}
+
+// COEFF, thrust part (spec section 10), from V/1000, PAR(4), PAR(5), the vector angles (deg) and
+// PAR(8). Per engine, or (ICP = 8) total thrust split about the left-minus-right difference.
+template <class T>
+Totals<T> thrust_coeff(const ModelVariant& var, const std::array<T, 6>& in) {
+    using std::sin, detail::sin, std::cos, detail::cos;
+    const T VTRFPS = in[0] * 1000.0;
+    T ENGPA = in[1], ENGSA = in[2];
     if (var.thrust == ThrustInput::total_thrust) {
-        const T half_diff = 0.5 * (PAR[3] - PAR[4]);
-        ENGPA = 0.5 * PAR[7] + half_diff;
-        ENGSA = 0.5 * PAR[7] - half_diff;
+        const T half_diff = 0.5 * (in[1] - in[2]);
+        ENGPA = 0.5 * in[5] + half_diff;
+        ENGSA = 0.5 * in[5] - half_diff;
     }
     const T QBARS = (0.5 * RHO * SREF) * (VTRFPS * VTRFPS);
-    const T PTAL = PAR[5] / DEGRAD, YTAL = PAR[6] / DEGRAD;
+    const T PTAL = in[3] / DEGRAD, YTAL = in[4] / DEGRAD;
     const T CP = cos(PTAL), SP = sin(PTAL), CY_ = cos(YTAL), SY = sin(YTAL);
     const T inv_q = 1.0 / QBARS;
     const T ENGP = ENGPA * 1000.0 * inv_q, ENGS = ENGSA * 1000.0 * inv_q;  // thrust / QBARS
@@ -221,32 +237,64 @@ Totals<T> coeff(const ModelVariant& var, const double* c, const std::array<T, 8>
     const T CLMT = (CZENGS - CZENGP) * (ENGINE_Y_FT / BWING);
     const T CMMT = CXT * (ENGINE_Z_FT / CWING) + CZT * (NOZZLE_X_FT / CWING);
     const T CNMT = (CXENGP - CXENGS) * (ENGINE_Y_FT / BWING) - CYT * (NOZZLE_X_FT / BWING);
+    return {CXT, CYT, CZT, CLMT, CMMT, CNMT};
+}
 
-    const T SA = sin(RAL), CA = cos(RAL);
-    return {CFZ * SA - CFX * CA + CXT, CFY + CYT, -(CFZ * CA + CFX * SA) + CZT,
-            CML + CLMT, CMM_AERO + CMMT, CMN + CNMT};
+// Which of the 16 model inputs (8 states, then 8 parameters) each dual's slots stand for.
+constexpr std::array<int, 9> kAeroInputs = {kAlphaDeg, kBetaDeg, kRollRate, kPitchRate, kYawRate, kSpeedKfps,
+                                            8 + kElevatorDeg, 8 + kRudderDeg, 8 + kAileronDeg};
+constexpr std::array<int, 6> kThrustInputs = {kSpeedKfps, 8 + kThrustLeftKlbf, 8 + kThrustRightKlbf,
+                                              8 + kPitchVectorDeg, 8 + kYawVectorDeg, 8 + kTotalThrustKlbf};
+
+template <class T, std::size_t N>
+std::array<T, N> gather(const std::array<int, N>& which, const std::array<double, 8>& U, const std::array<double, 8>& PAR) {
+    std::array<T, N> out;
+    for (std::size_t k = 0; k < N; ++k) {
+        const double x = which[k] < 8 ? U[which[k]] : PAR[which[k] - 8];
+        if constexpr (is_dual<T>::value) out[k] = T::input(x, static_cast<int>(k));
+        else out[k] = x;
+    }
+    return out;
+}
+
+Totals<double> coeff(const ModelVariant& var, const double* c, const std::array<double, 8>& U, const std::array<double, 8>& PAR) {
+    const auto a = aero_coeff(var, c, gather<double>(kAeroInputs, U, PAR));
+    const auto t = thrust_coeff(var, gather<double>(kThrustInputs, U, PAR));
+    return {a.CX + t.CX, a.CY + t.CY, a.CZ + t.CZ, a.CLM + t.CLM, a.CMM + t.CMM, a.CNM + t.CNM};
+}
+
+// The coefficients and their gradients with respect to the 16 inputs (rows CX..CNM).
+using CoefficientGradients = Eigen::Matrix<double, 6, 16>;
+Totals<double> coeff_with_gradients(const ModelVariant& var, const double* c, const std::array<double, 8>& U,
+                                    const std::array<double, 8>& PAR, CoefficientGradients& dC) {
+    const auto a = aero_coeff(var, c, gather<AeroDual>(kAeroInputs, U, PAR));
+    const auto t = thrust_coeff(var, gather<ThrustDual>(kThrustInputs, U, PAR));
+    dC.setZero();
+    const AeroDual* ad[6] = {&a.CX, &a.CY, &a.CZ, &a.CLM, &a.CMM, &a.CNM};
+    const ThrustDual* td[6] = {&t.CX, &t.CY, &t.CZ, &t.CLM, &t.CMM, &t.CNM};
+    for (int r = 0; r < 6; ++r) {
+        for (int k = 0; k < 9; ++k) dC(r, kAeroInputs[k]) += ad[r]->g[k];
+        for (int k = 0; k < 6; ++k) dC(r, kThrustInputs[k]) += td[r]->g[k];
+    }
+    return {a.CX.v + t.CX.v, a.CY.v + t.CY.v, a.CZ.v + t.CZ.v, a.CLM.v + t.CLM.v, a.CMM.v + t.CMM.v, a.CNM.v + t.CNM.v};
 }
 
 // FUNX: the equations of motion (spec section 5).
-template <class T>
-std::array<T, 8> funx(const ModelVariant& var, const double* E, const std::array<T, 8>& U,
-                      const std::array<T, 8>& PAR, Totals<T>& C) {
-    using std::sin, detail::sin, std::cos, detail::cos;
-    C = coeff(var, E, U, PAR);
-    const T V = U[7] * 1000.0;
-    const T inv_v = 1.0 / V;
-    const T &P = U[2], &Q = U[3], &R = U[4];
-    const T al = U[0] / DEGRAD, be = U[1] / DEGRAD, th = U[5] / DEGRAD, ph = U[6] / DEGRAD;
-    const T CA = cos(al), SA = sin(al), CB = cos(be), SB = sin(be);
-    const T CTHE = cos(th), STHE = sin(th), CPHI = cos(ph), SPHI = sin(ph);
-    const T V2 = V * V;
-    const T K1V = K1 * V;
-    const T G_V = G * inv_v;
-    const T ax = K1V * C.CX - G_V * STHE;
-    const T ay = K1V * C.CY + G_V * (CTHE * SPHI);
-    const T az = K1V * C.CZ + G_V * (CTHE * CPHI);
-    const T TTHE = STHE / CTHE;
-    std::array<T, 8> F;
+std::array<double, 8> funx(const std::array<double, 8>& U, const Totals<double>& C) {
+    const double V = U[7] * 1000.0;
+    const double inv_v = 1.0 / V;
+    const double P = U[2], Q = U[3], R = U[4];
+    const double al = U[0] / DEGRAD, be = U[1] / DEGRAD, th = U[5] / DEGRAD, ph = U[6] / DEGRAD;
+    const double CA = std::cos(al), SA = std::sin(al), CB = std::cos(be), SB = std::sin(be);
+    const double CTHE = std::cos(th), STHE = std::sin(th), CPHI = std::cos(ph), SPHI = std::sin(ph);
+    const double V2 = V * V;
+    const double K1V = K1 * V;
+    const double G_V = G * inv_v;
+    const double ax = K1V * C.CX - G_V * STHE;
+    const double ay = K1V * C.CY + G_V * (CTHE * SPHI);
+    const double az = K1V * C.CZ + G_V * (CTHE * CPHI);
+    const double TTHE = STHE / CTHE;
+    std::array<double, 8> F;
     F[0] = DEGRAD * (Q + (-(ax + R * SB) * SA + (az - P * SB) * CA) / CB);
     F[1] = DEGRAD * (-(ax * SB + R) * CA + ay * CB - (az * SB - P) * SA);
     F[2] = -K12 * (Q * R) + K13 * (P * Q) + (K14 * (C.CLM + K7 * C.CNM)) * V2;
@@ -255,6 +303,107 @@ std::array<T, 8> funx(const ModelVariant& var, const double* E, const std::array
     F[5] = DEGRAD * (Q * CPHI - R * SPHI);
     F[6] = DEGRAD * (P + TTHE * (Q * SPHI + R * CPHI));
     F[7] = U[7] * ((ax * CA + az * SA) * CB + ay * SB);
+    return F;
+}
+
+// FUNX and its Jacobian. dF/dU with the coefficients held (written out by hand from the lines
+// of funx) plus dF/dC times the coefficients' gradients. The alpha, beta, theta, phi states are
+// in degrees (a factor 1/DEGRAD on their derivatives), V/1000 in thousands (a factor 1000).
+std::array<double, 8> funx_with_jacobian(const std::array<double, 8>& U, const Totals<double>& C,
+                                         const CoefficientGradients& dC, Eigen::Matrix<double, 8, 16>& J) {
+    const std::array<double, 8> F = funx(U, C);
+    const double V = U[7] * 1000.0;
+    const double P = U[2], Q = U[3], R = U[4];
+    const double al = U[0] / DEGRAD, be = U[1] / DEGRAD, th = U[5] / DEGRAD, ph = U[6] / DEGRAD;
+    const double CA = std::cos(al), SA = std::sin(al), CB = std::cos(be), SB = std::sin(be);
+    const double CTHE = std::cos(th), STHE = std::sin(th), CPHI = std::cos(ph), SPHI = std::sin(ph);
+    const double V2 = V * V, K1V = K1 * V, G_V = G / V, G_V2 = G / V2;
+    const double ax = K1V * C.CX - G_V * STHE;
+    const double ay = K1V * C.CY + G_V * (CTHE * SPHI);
+    const double az = K1V * C.CZ + G_V * (CTHE * CPHI);
+    const double TTHE = STHE / CTHE;
+    const double deg = 1.0 / DEGRAD;  // d(rad)/d(deg)
+    constexpr double kfps = 1000.0;   // dV/d(V/1000)
+
+    // The specific forces' explicit partials (V in ft/s, angles in rad).
+    const double ax_V = K1 * C.CX + G_V2 * STHE, ax_th = -G_V * CTHE;
+    const double ay_V = K1 * C.CY - G_V2 * CTHE * SPHI, ay_th = -G_V * STHE * SPHI, ay_ph = G_V * CTHE * CPHI;
+    const double az_V = K1 * C.CZ - G_V2 * CTHE * CPHI, az_th = -G_V * STHE * CPHI, az_ph = -G_V * CTHE * SPHI;
+
+    // dF/d(ax, ay, az) and the explicit dF/dU, row by row.
+    Eigen::Matrix<double, 8, 3> Fa = Eigen::Matrix<double, 8, 3>::Zero();
+    Eigen::Matrix<double, 8, 8> Fu = Eigen::Matrix<double, 8, 8>::Zero();
+    // F1 = DEGRAD (q + N1/CB), N1 = -(ax + r SB) SA + (az - p SB) CA.
+    const double N1 = -(ax + R * SB) * SA + (az - P * SB) * CA;
+    Fa(0, 0) = -DEGRAD * SA / CB;
+    Fa(0, 2) = DEGRAD * CA / CB;
+    Fu(0, kAlphaDeg) = DEGRAD * (-(ax + R * SB) * CA - (az - P * SB) * SA) / CB * deg;
+    Fu(0, kBetaDeg) = DEGRAD * ((-R * CB * SA - P * CB * CA) / CB + N1 * SB / (CB * CB)) * deg;
+    Fu(0, kRollRate) = -DEGRAD * SB * CA / CB;
+    Fu(0, kPitchRate) = DEGRAD;
+    Fu(0, kYawRate) = -DEGRAD * SB * SA / CB;
+    // F2 = DEGRAD (-(ax SB + r) CA + ay CB - (az SB - p) SA).
+    Fa(1, 0) = -DEGRAD * SB * CA;
+    Fa(1, 1) = DEGRAD * CB;
+    Fa(1, 2) = -DEGRAD * SB * SA;
+    Fu(1, kAlphaDeg) = DEGRAD * ((ax * SB + R) * SA - (az * SB - P) * CA) * deg;
+    Fu(1, kBetaDeg) = DEGRAD * (-ax * CB * CA - ay * SB - az * CB * SA) * deg;
+    Fu(1, kRollRate) = DEGRAD * SA;
+    Fu(1, kYawRate) = -DEGRAD * CA;
+    // F3, F4, F5: the moment equations (no ax, ay, az).
+    Fu(2, kRollRate) = K13 * Q;
+    Fu(2, kPitchRate) = -K12 * R + K13 * P;
+    Fu(2, kYawRate) = -K12 * Q;
+    Fu(2, kSpeedKfps) = 2.0 * K14 * (C.CLM + K7 * C.CNM) * V * kfps;
+    Fu(3, kRollRate) = K9 * R - 2.0 * K10 * P;
+    Fu(3, kYawRate) = K9 * P + 2.0 * K10 * R;
+    Fu(3, kSpeedKfps) = 2.0 * K8 * C.CMM * V * kfps;
+    Fu(4, kRollRate) = K15 * Q;
+    Fu(4, kPitchRate) = K15 * P - K16 * R;
+    Fu(4, kYawRate) = -K16 * Q;
+    Fu(4, kSpeedKfps) = 2.0 * K17 * (K5 * C.CLM + C.CNM) * V * kfps;
+    // F6 = DEGRAD (q CPHI - r SPHI).
+    Fu(5, kPitchRate) = DEGRAD * CPHI;
+    Fu(5, kYawRate) = -DEGRAD * SPHI;
+    Fu(5, kPhiDeg) = DEGRAD * (-Q * SPHI - R * CPHI) * deg;
+    // F7 = DEGRAD (p + TTHE (q SPHI + r CPHI)).
+    Fu(6, kRollRate) = DEGRAD;
+    Fu(6, kPitchRate) = DEGRAD * TTHE * SPHI;
+    Fu(6, kYawRate) = DEGRAD * TTHE * CPHI;
+    Fu(6, kThetaDeg) = DEGRAD * (Q * SPHI + R * CPHI) / (CTHE * CTHE) * deg;
+    Fu(6, kPhiDeg) = DEGRAD * TTHE * (Q * CPHI - R * SPHI) * deg;
+    // F8 = U8 W, W = (ax CA + az SA) CB + ay SB.
+    const double W = (ax * CA + az * SA) * CB + ay * SB;
+    Fa(7, 0) = U[7] * CA * CB;
+    Fa(7, 1) = U[7] * SB;
+    Fa(7, 2) = U[7] * SA * CB;
+    Fu(7, kAlphaDeg) = U[7] * (-ax * SA + az * CA) * CB * deg;
+    Fu(7, kBetaDeg) = U[7] * (-(ax * CA + az * SA) * SB + ay * CB) * deg;
+    Fu(7, kSpeedKfps) = W;  // the explicit U8 factor; the forces' V dependence is added below
+
+    // ax, ay, az depend on theta, phi and V explicitly, and on CX, CY, CZ.
+    Eigen::Matrix<double, 3, 8> Au = Eigen::Matrix<double, 3, 8>::Zero();
+    Au(0, kThetaDeg) = ax_th * deg;
+    Au(0, kSpeedKfps) = ax_V * kfps;
+    Au(1, kThetaDeg) = ay_th * deg;
+    Au(1, kPhiDeg) = ay_ph * deg;
+    Au(1, kSpeedKfps) = ay_V * kfps;
+    Au(2, kThetaDeg) = az_th * deg;
+    Au(2, kPhiDeg) = az_ph * deg;
+    Au(2, kSpeedKfps) = az_V * kfps;
+    Fu += Fa.lazyProduct(Au);  // small fixed sizes: coefficient-based, not Eigen's blocked GEMM
+
+    // dF/dC: through ax, ay, az (K1 V per unit CX, CY, CZ) and the moment equations.
+    Eigen::Matrix<double, 8, 6> Fc = Eigen::Matrix<double, 8, 6>::Zero();
+    Fc.leftCols<3>() = Fa * K1V;
+    Fc(2, 3) = K14 * V2;
+    Fc(2, 5) = K14 * K7 * V2;
+    Fc(3, 4) = K8 * V2;
+    Fc(4, 3) = K17 * K5 * V2;
+    Fc(4, 5) = K17 * V2;
+
+    J = Fc.lazyProduct(dC);
+    J.leftCols<8>() += Fu;
     return F;
 }
 
@@ -275,29 +424,26 @@ StateVector FastModel::rhs(const StateVector& u, const ParamVector& p, Coefficie
         U[i] = u[i];
         PAR[i] = p[i];
     }
-    Totals<double> C;
-    const auto F = funx(variant_, expanded_.data(), U, PAR, C);
+    const Totals<double> C = coeff(variant_, expanded_.data(), U, PAR);
     if (coefficients) *coefficients = as_coefficients(C);
-    return StateVector(F.data());
+    return StateVector(funx(U, C).data());
 }
 
 StateVector FastModel::rhs_and_jacobians(const StateVector& u, const ParamVector& p, Jacobians& jac,
                                          Coefficients* coefficients) const {
-    std::array<Dual, 8> U, PAR;
+    std::array<double, 8> U, PAR;
     for (int i = 0; i < 8; ++i) {
-        U[i] = Dual::input(u[i], i);
-        PAR[i] = Dual::input(p[i], 8 + i);
+        U[i] = u[i];
+        PAR[i] = p[i];
     }
-    Totals<Dual> C;
-    const auto F = funx(variant_, expanded_.data(), U, PAR, C);
+    CoefficientGradients dC;
+    const Totals<double> C = coeff_with_gradients(variant_, expanded_.data(), U, PAR, dC);
     if (coefficients) *coefficients = as_coefficients(C);
-    StateVector f;
-    for (int i = 0; i < 8; ++i) {
-        f[i] = F[i].v;
-        jac.states.row(i) = F[i].g.head<8>().transpose();
-        jac.params.row(i) = F[i].g.tail<8>().transpose();
-    }
-    return f;
+    Eigen::Matrix<double, 8, 16> J;
+    const auto F = funx_with_jacobian(U, C, dC, J);
+    jac.states = J.leftCols<8>();
+    jac.params = J.rightCols<8>();
+    return StateVector(F.data());
 }
 
 }  // namespace f15::model
