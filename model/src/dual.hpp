@@ -1,10 +1,17 @@
 #pragma once
-// Forward-mode dual number over N inputs. The fast form's Jacobian uses two small ones: N = 9 for
-// the aerodynamic coefficients (alpha, beta, p, q, r, V, elevator, rudder, aileron) and N = 6 for
-// the thrust coefficients (V, both engines, both vector angles, total thrust); the coefficient
+// Forward-mode dual number over N inputs. The fast form's Jacobian uses two small ones: over
+// alpha, beta and the three control surfaces for the aerodynamic coefficients, and over V, both
+// engines, both vector angles and total thrust for the thrust coefficients; the coefficient
 // families supply exact partials of their own, so no dual ever runs through a polynomial.
 #include <Eigen/Core>
 #include <cmath>
+
+// The dual's operators are tiny and run in the hottest loop; GCC otherwise leaves them as calls.
+#if defined(__GNUC__)
+#define inline __attribute__((always_inline))
+#else
+#define inline
+#endif
 
 namespace f15::model::detail {
 

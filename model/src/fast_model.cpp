@@ -18,7 +18,6 @@ namespace {
 using detail::Dual;
 using detail::is_dual;
 using detail::value;
-using AeroDual = Dual<10>;   // alpha, beta, p, q, r, V/1000, elevator, rudder, aileron (+1 pad: SIMD width)
 using ThrustDual = Dual<6>;  // V/1000, left and right engine, pitch and yaw vector, total thrust
 namespace gen = generated;
 
@@ -152,24 +151,26 @@ struct Totals {
     T CX, CY, CZ, CLM, CMM, CNM;
 };
 
-// COEFF, aerodynamic part (spec section 8 and the aerodynamic half of section 9), from alpha, beta
-// (deg), p, q, r (rad/s), V/1000, elevator, rudder and aileron (deg).
+// The multipliers of PB, QB, RB in the aerodynamic coefficients (the rates enter only there,
+// linearly), so that the Jacobian can treat p, q, r and V by hand.
+struct RateDerivatives {
+    double CFYP, CFYR, CMLP, CMLR, CMMQ, CMNP, CMNR;
+};
+
+// COEFF, aerodynamic part (spec section 8 and the aerodynamic half of section 9), from alpha, beta,
+// elevator, rudder and aileron (deg) and the rate groups PB, QB, RB (p b/2V, q c/2V, r b/2V).
 template <class T>
-Totals<T> aero_coeff(const ModelVariant& var, const double* c, const std::array<T, 9>& in) {
+Totals<T> aero_coeff(const ModelVariant& var, const double* c, const std::array<T, 5>& in, double PB, double QB,
+                     double RB) {
     using std::abs, detail::abs, std::sin, detail::sin, std::cos, detail::cos;
     const T RAL = in[0] / DEGRAD;
     const T& BETA = in[1];
     const T RBETA = BETA / DEGRAD;
     const T RABET = abs(BETA) / DEGRAD;
-    const T VTRFPS = in[5] * 1000.0;
-    const T half_over_v = 0.5 / VTRFPS;
-    const T PB = in[2] * (BWING * half_over_v);
-    const T QB = in[3] * (CWING * half_over_v);
-    const T RB = in[4] * (BWING * half_over_v);
 
-    const T DELESR = in[6] / DEGRAD;
-    const T& DRUDD = in[7];
-    const T& DDA = in[8];
+    const T DELESR = in[2] / DEGRAD;
+    const T& DRUDD = in[3];
+    const T& DDA = in[4];
     const T RARUD = abs(DRUDD) / DEGRAD;
     const T DAILA = abs(DDA);
     const T DELEDD = 0.30 * DDA;
@@ -178,17 +179,17 @@ Totals<T> aero_coeff(const ModelVariant& var, const double* c, const std::array<
     const T CL = CFZ / CL_DIVISOR;
     const T CFX = cfx_blend(RAL, family<gen::CFX1, gen::CFX1_d>(c, CL), family<gen::CFX2, gen::CFX2_d>(c, RAL, DELESR));
 
+    const T CFYP = family<gen::CFYP, gen::CFYP_d>(c, RAL), CFYR = family<gen::CFYR, gen::CFYR_d>(c, RAL);
     const T CFY = family<gen::CFY1, gen::CFY1_d>(c, RAL, RABET, DELESR) * family<gen::EPA02L, gen::EPA02L_d>(c, BETA) +
                   family<gen::CYDAD, gen::CYDAD_d>(c, RAL) * DDA +
                   family<gen::CYDRD, gen::CYDRD_d>(c, RAL, RARUD) * (DRUDD * (DRFLX5 * EPA43)) +
-                  family<gen::CYDTD, gen::CYDTD_d>(c, RAL, DELESR) * (DTFLX5 * DELEDD) +
-                  family<gen::CFYP, gen::CFYP_d>(c, RAL) * PB + family<gen::CFYR, gen::CFYR_d>(c, RAL) * RB +
+                  family<gen::CYDTD, gen::CYDTD_d>(c, RAL, DELESR) * (DTFLX5 * DELEDD) + CFYP * PB + CFYR * RB +
                   bump(var.cyrb, RAL, RBETA);
+    const T CMLP = family<gen::CMLP, gen::CMLP_d>(c, RAL), CMLR = family<gen::CMLR, gen::CMLR_d>(c, RAL);
     const T CML = family<gen::CML1, gen::CML1_d>(c, RAL, RABET) * family<gen::EPA02S, gen::EPA02S_d>(c, BETA) +
                   family<gen::CLDAD, gen::CLDAD_d>(c, RAL, DELESR) * DDA +
                   family<gen::CLDRD, gen::CLDRD_d>(c, RAL, RARUD) * (DRUDD * (DRFLX1 * EPA43)) +
-                  family<gen::CLDTD, gen::CLDTD_d>(c, RAL, DELESR) * (DTFLX1 * DELEDD) +
-                  family<gen::CMLP, gen::CMLP_d>(c, RAL) * PB + family<gen::CMLR, gen::CMLR_d>(c, RAL) * RB +
+                  family<gen::CLDTD, gen::CLDTD_d>(c, RAL, DELESR) * (DTFLX1 * DELEDD) + CMLP * PB + CMLR * RB +
                   family<gen::DCLB, gen::DCLB_d>(c, RAL) * BETA;
     T CMMQ;
     if (var.cmq == PitchDampingFit::mcdonnell_new) {
@@ -200,11 +201,11 @@ Totals<T> aero_coeff(const ModelVariant& var, const double* c, const std::array<
         CMMQ = family<gen::CMMQ_OLD, gen::CMMQ_OLD_d>(c, RAL);
     }
     const T CMM = family<gen::CMM1, gen::CMM1_d>(c, RAL, DELESR) + CMMQ * QB;
+    const T CMNP = family<gen::CMNP, gen::CMNP_d>(c, RAL), CMNR = family<gen::CMNR, gen::CMNR_d>(c, RAL);
     const T CMN = family<gen::CMN1, gen::CMN1_d>(c, RAL, RABET, DELESR) * family<gen::EPA02S, gen::EPA02S_d>(c, BETA) +
                   family<gen::CNDAD, gen::CNDAD_d>(c, RAL, DAILA) * DDA +
                   family<gen::CNDRD, gen::CNDRD_d>(c, RAL, RBETA, RARUD, DELESR) * (DRUDD * (DRFLX3 * EPA43)) +
-                  family<gen::CNDTD, gen::CNDTD_d>(c, RAL, DELESR) * (DTFLX3 * DELEDD) +
-                  family<gen::CMNP, gen::CMNP_d>(c, RAL) * PB + family<gen::CMNR, gen::CMNR_d>(c, RAL) * RB +
+                  family<gen::CNDTD, gen::CNDTD_d>(c, RAL, DELESR) * (DTFLX3 * DELEDD) + CMNP * PB + CMNR * RB +
                   DCNB * BETA + bump(var.cnrb, RAL, RBETA);
 
     // Stability-axis lift and drag rotated into body axes (spec section 9).
@@ -240,9 +241,163 @@ Totals<T> thrust_coeff(const ModelVariant& var, const std::array<T, 6>& in) {
     return {CXT, CYT, CZT, CLMT, CMMT, CNMT};
 }
 
+// The aerodynamic coefficients and their gradients with respect to alpha, beta, elevator, rudder
+// and aileron (deg), written out term by term from aero_coeff (the same lines, differentiated):
+// every family supplies its exact partials, so this is the chain rule on sums of products. The
+// Jacobian cross-check (checks/tests/crosscheck_jacobian.cpp) holds the two together.
+using AeroGradient = Eigen::Matrix<double, 6, 5>;  // rows CX..CNM; columns alpha, beta, de, dr, da
+enum AeroColumn { kA, kB, kE, kR, kL };
+
+// The shape S and its derivative dS/dv.
+void bump_shape_d(double v, double v1, double v2, double vs, double& S, double& dS) {
+    const double w = 2.0 / (v2 - v1);
+    const double x = (2.0 * v - (v1 + v2)) / (v2 - v1);
+    const double z = (2.0 * vs - (v1 + v2)) / (v2 - v1);
+    const double den = (z * z - 1.0) * (z * z - 1.0) * (z * z - 1.0);
+    const double a = 5.0 * z * z - 4.0 * z * x - 1.0, x2m1 = x * x - 1.0;
+    S = a * x2m1 * x2m1 / den;
+    dS = (-4.0 * z * x2m1 * x2m1 + a * 4.0 * x * x2m1) / den * w;
+}
+// A bump's value and partials in RAL and RBETA (rad).
+void bump_d(const BumpParams& b, double RAL, double RBETA, double& v, double& v_ral, double& v_rbeta) {
+    v = v_ral = v_rbeta = 0.0;
+    if (RAL < b.guard_alpha_min || RBETA < b.guard_beta_min || RBETA > b.guard_beta_max) return;
+    double Sa, dSa, Sb, dSb;
+    bump_shape_d(RAL, b.alpha_start, b.alpha_end, b.alpha_peak, Sa, dSa);
+    bump_shape_d(RBETA, b.beta_start, b.beta_end, b.beta_peak, Sb, dSb);
+    v = b.amplitude * Sa * Sb;
+    v_ral = b.amplitude * dSa * Sb;
+    v_rbeta = b.amplitude * Sa * dSb;
+}
+double sign_of(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }  // d|x|/dx, 0 at 0
+
+Totals<double> aero_coeff_gradient(const ModelVariant& var, const double* c, const std::array<double, 5>& in,
+                                   double PB, double QB, double RB, AeroGradient& g, RateDerivatives& rate) {
+    namespace G = gen;
+    constexpr double r = 1.0 / DEGRAD;  // d(rad)/d(deg)
+    const double RAL = in[0] * r, BETA = in[1], RBETA = BETA * r, RABET = std::abs(BETA) * r;
+    const double DELESR = in[2] * r, DRUDD = in[3], DDA = in[4], RARUD = std::abs(DRUDD) * r, DAILA = std::abs(DDA);
+    const double DELEDD = 0.30 * DDA;
+    const double sb = sign_of(BETA), sr = sign_of(DRUDD), sl = sign_of(DDA);
+    double d[4];
+    g.setZero();
+
+    // Lift and drag (stability axes); z = CFZ1, x = CFX with partials in alpha and elevator.
+    const double z = G::CFZ1_d(c, RAL, DELESR, d), z_a = d[0] * r, z_e = d[1] * r;
+    const double x1 = G::CFX1_d(c, z / CL_DIVISOR, d), x1_cl = d[0];
+    const double x2 = G::CFX2_d(c, RAL, DELESR, d), x2_a = d[0] * r, x2_e = d[1] * r;
+    const double x1_a = x1_cl * z_a / CL_DIVISOR, x1_e = x1_cl * z_e / CL_DIVISOR;
+    static const double A1 = 20.0 / DEGRAD, A2 = 30.0 / DEGRAD;
+    static const double BA = 2.0 / (-A1 * A1 * A1 + 3.0 * A1 * A2 * (A1 - A2) + A2 * A2 * A2);
+    static const double BB = -3.0 * BA * (A1 + A2) / 2.0, BC = 3.0 * BA * A1 * A2;
+    static const double BD = BA * A2 * A2 * (A2 - 3.0 * A1) / 2.0;
+    double x, x_a, x_e;
+    if (RAL < A1) {
+        x = x1, x_a = x1_a, x_e = x1_e;
+    } else if (RAL > A2) {
+        x = x2, x_a = x2_a, x_e = x2_e;
+    } else {
+        const double w = ((BA * RAL + BB) * RAL + BC) * RAL + BD;
+        const double w_a = ((3.0 * BA * RAL + 2.0 * BB) * RAL + BC) * r;
+        x = x1 * w + x2 * (1.0 - w);
+        x_a = x1_a * w + x2_a * (1.0 - w) + (x1 - x2) * w_a;
+        x_e = x1_e * w + x2_e * (1.0 - w);
+    }
+    const double SA = std::sin(RAL), CA = std::cos(RAL);
+    Totals<double> out;
+    out.CX = z * SA - x * CA;
+    out.CZ = -(z * CA + x * SA);
+    g(0, kA) = z_a * SA + z * CA * r - x_a * CA + x * SA * r;
+    g(0, kE) = z_e * SA - x_e * CA;
+    g(2, kA) = -(z_a * CA - z * SA * r + x_a * SA + x * CA * r);
+    g(2, kE) = -(z_e * CA + x_e * SA);
+
+    // Side force.
+    {
+        const double y1 = G::CFY1_d(c, RAL, RABET, DELESR, d);
+        const double y1_a = d[0] * r, y1_b = d[1] * r * sb, y1_e = d[2] * r;
+        const double eL = G::EPA02L_d(c, BETA, d), eL_b = d[0];
+        const double yda = G::CYDAD_d(c, RAL, d), yda_a = d[0] * r;
+        const double ydr = G::CYDRD_d(c, RAL, RARUD, d), ydr_a = d[0] * r, ydr_u = d[1] * r * sr;
+        const double ydt = G::CYDTD_d(c, RAL, DELESR, d), ydt_a = d[0] * r, ydt_e = d[1] * r;
+        const double yp = G::CFYP_d(c, RAL, d), yp_a = d[0] * r;
+        const double yr = G::CFYR_d(c, RAL, d), yr_a = d[0] * r;
+        double yb, yb_ral, yb_rbeta;
+        bump_d(var.cyrb, RAL, RBETA, yb, yb_ral, yb_rbeta);
+        const double kr = DRFLX5 * EPA43, kt = DTFLX5 * 0.30;
+        out.CY = y1 * eL + yda * DDA + ydr * (DRUDD * kr) + ydt * (DTFLX5 * DELEDD) + yp * PB + yr * RB + yb;
+        g(1, kA) = y1_a * eL + yda_a * DDA + ydr_a * DRUDD * kr + ydt_a * DTFLX5 * DELEDD + yp_a * PB + yr_a * RB + yb_ral * r;
+        g(1, kB) = y1_b * eL + y1 * eL_b + yb_rbeta * r;
+        g(1, kE) = y1_e * eL + ydt_e * DTFLX5 * DELEDD;
+        g(1, kR) = (ydr_u * DRUDD + ydr) * kr;
+        g(1, kL) = yda + ydt * kt;
+        rate.CFYP = yp;
+        rate.CFYR = yr;
+    }
+    // Rolling moment.
+    {
+        const double l1 = G::CML1_d(c, RAL, RABET, d), l1_a = d[0] * r, l1_b = d[1] * r * sb;
+        const double eS = G::EPA02S_d(c, BETA, d), eS_b = d[0];
+        const double lda = G::CLDAD_d(c, RAL, DELESR, d), lda_a = d[0] * r, lda_e = d[1] * r;
+        const double ldr = G::CLDRD_d(c, RAL, RARUD, d), ldr_a = d[0] * r, ldr_u = d[1] * r * sr;
+        const double ldt = G::CLDTD_d(c, RAL, DELESR, d), ldt_a = d[0] * r, ldt_e = d[1] * r;
+        const double lp = G::CMLP_d(c, RAL, d), lp_a = d[0] * r;
+        const double lr = G::CMLR_d(c, RAL, d), lr_a = d[0] * r;
+        const double lb = G::DCLB_d(c, RAL, d), lb_a = d[0] * r;
+        const double kr = DRFLX1 * EPA43, kt = DTFLX1 * 0.30;
+        out.CLM = l1 * eS + lda * DDA + ldr * (DRUDD * kr) + ldt * (DTFLX1 * DELEDD) + lp * PB + lr * RB + lb * BETA;
+        g(3, kA) = l1_a * eS + lda_a * DDA + ldr_a * DRUDD * kr + ldt_a * DTFLX1 * DELEDD + lp_a * PB + lr_a * RB + lb_a * BETA;
+        g(3, kB) = l1_b * eS + l1 * eS_b + lb;
+        g(3, kE) = lda_e * DDA + ldt_e * DTFLX1 * DELEDD;
+        g(3, kR) = (ldr_u * DRUDD + ldr) * kr;
+        g(3, kL) = lda + ldt * kt;
+        rate.CMLP = lp;
+        rate.CMLR = lr;
+    }
+    // Pitching moment.
+    {
+        double q, q_a;
+        if (var.cmq == PitchDampingFit::mcdonnell_new) {
+            double dq;
+            cmmq_new(RAL * DEGRAD, q, dq);
+            q_a = dq;  // CMMQ_NEW takes alpha in degrees: d/d(alpha deg) directly
+        } else {
+            q = G::CMMQ_OLD_d(c, RAL, d);
+            q_a = d[0] * r;
+        }
+        const double m1 = G::CMM1_d(c, RAL, DELESR, d), m1_a = d[0] * r, m1_e = d[1] * r;
+        out.CMM = m1 + q * QB;
+        g(4, kA) = m1_a + q_a * QB;
+        g(4, kE) = m1_e;
+        rate.CMMQ = q;
+    }
+    // Yawing moment.
+    {
+        const double n1 = G::CMN1_d(c, RAL, RABET, DELESR, d), n1_a = d[0] * r, n1_b = d[1] * r * sb, n1_e = d[2] * r;
+        const double eS = G::EPA02S_d(c, BETA, d), eS_b = d[0];
+        const double nda = G::CNDAD_d(c, RAL, DAILA, d), nda_a = d[0] * r, nda_l = d[1] * sl;
+        const double ndr = G::CNDRD_d(c, RAL, RBETA, RARUD, DELESR, d);
+        const double ndr_a = d[0] * r, ndr_b = d[1] * r, ndr_u = d[2] * r * sr, ndr_e = d[3] * r;
+        const double ndt = G::CNDTD_d(c, RAL, DELESR, d), ndt_a = d[0] * r, ndt_e = d[1] * r;
+        const double np = G::CMNP_d(c, RAL, d), np_a = d[0] * r;
+        const double nr = G::CMNR_d(c, RAL, d), nr_a = d[0] * r;
+        double nb, nb_ral, nb_rbeta;
+        bump_d(var.cnrb, RAL, RBETA, nb, nb_ral, nb_rbeta);
+        const double kr = DRFLX3 * EPA43, kt = DTFLX3 * 0.30;
+        out.CNM = n1 * eS + nda * DDA + ndr * (DRUDD * kr) + ndt * (DTFLX3 * DELEDD) + np * PB + nr * RB + DCNB * BETA + nb;
+        g(5, kA) = n1_a * eS + nda_a * DDA + ndr_a * DRUDD * kr + ndt_a * DTFLX3 * DELEDD + np_a * PB + nr_a * RB + nb_ral * r;
+        g(5, kB) = n1_b * eS + n1 * eS_b + ndr_b * DRUDD * kr + DCNB + nb_rbeta * r;
+        g(5, kE) = n1_e * eS + ndr_e * DRUDD * kr + ndt_e * DTFLX3 * DELEDD;
+        g(5, kR) = (ndr_u * DRUDD + ndr) * kr;
+        g(5, kL) = nda_l * DDA + nda + ndt * kt;
+        rate.CMNP = np;
+        rate.CMNR = nr;
+    }
+    return out;
+}
+
 // Which of the 16 model inputs (8 states, then 8 parameters) each dual's slots stand for.
-constexpr std::array<int, 9> kAeroInputs = {kAlphaDeg, kBetaDeg, kRollRate, kPitchRate, kYawRate, kSpeedKfps,
-                                            8 + kElevatorDeg, 8 + kRudderDeg, 8 + kAileronDeg};
+constexpr std::array<int, 5> kAeroInputs = {kAlphaDeg, kBetaDeg, 8 + kElevatorDeg, 8 + kRudderDeg, 8 + kAileronDeg};
 constexpr std::array<int, 6> kThrustInputs = {kSpeedKfps, 8 + kThrustLeftKlbf, 8 + kThrustRightKlbf,
                                               8 + kPitchVectorDeg, 8 + kYawVectorDeg, 8 + kTotalThrustKlbf};
 
@@ -257,8 +412,18 @@ std::array<T, N> gather(const std::array<int, N>& which, const std::array<double
     return out;
 }
 
+// PB, QB, RB: the rates made dimensionless, p b/(2V), q c/(2V), r b/(2V).
+struct RateGroups {
+    double PB, QB, RB;
+};
+RateGroups rate_groups(const std::array<double, 8>& U) {
+    const double half_over_v = 0.5 / (U[kSpeedKfps] * 1000.0);
+    return {U[kRollRate] * BWING * half_over_v, U[kPitchRate] * CWING * half_over_v, U[kYawRate] * BWING * half_over_v};
+}
+
 Totals<double> coeff(const ModelVariant& var, const double* c, const std::array<double, 8>& U, const std::array<double, 8>& PAR) {
-    const auto a = aero_coeff(var, c, gather<double>(kAeroInputs, U, PAR));
+    const RateGroups g = rate_groups(U);
+    const auto a = aero_coeff(var, c, gather<double>(kAeroInputs, U, PAR), g.PB, g.QB, g.RB);
     const auto t = thrust_coeff(var, gather<double>(kThrustInputs, U, PAR));
     return {a.CX + t.CX, a.CY + t.CY, a.CZ + t.CZ, a.CLM + t.CLM, a.CMM + t.CMM, a.CNM + t.CNM};
 }
@@ -267,16 +432,33 @@ Totals<double> coeff(const ModelVariant& var, const double* c, const std::array<
 using CoefficientGradients = Eigen::Matrix<double, 6, 16>;
 Totals<double> coeff_with_gradients(const ModelVariant& var, const double* c, const std::array<double, 8>& U,
                                     const std::array<double, 8>& PAR, CoefficientGradients& dC) {
-    const auto a = aero_coeff(var, c, gather<AeroDual>(kAeroInputs, U, PAR));
+    const RateGroups g = rate_groups(U);
+    RateDerivatives rd;
+    AeroGradient ga;
+    const auto a = aero_coeff_gradient(var, c, gather<double>(kAeroInputs, U, PAR), g.PB, g.QB, g.RB, ga, rd);
     const auto t = thrust_coeff(var, gather<ThrustDual>(kThrustInputs, U, PAR));
     dC.setZero();
-    const AeroDual* ad[6] = {&a.CX, &a.CY, &a.CZ, &a.CLM, &a.CMM, &a.CNM};
     const ThrustDual* td[6] = {&t.CX, &t.CY, &t.CZ, &t.CLM, &t.CMM, &t.CNM};
     for (int r = 0; r < 6; ++r) {
-        for (int k = 0; k < 9; ++k) dC(r, kAeroInputs[k]) += ad[r]->g[k];
+        for (int k = 0; k < 5; ++k) dC(r, kAeroInputs[k]) += ga(r, k);
         for (int k = 0; k < 6; ++k) dC(r, kThrustInputs[k]) += td[r]->g[k];
     }
-    return {a.CX.v + t.CX.v, a.CY.v + t.CY.v, a.CZ.v + t.CZ.v, a.CLM.v + t.CLM.v, a.CMM.v + t.CMM.v, a.CNM.v + t.CNM.v};
+    // The rate terms, by hand: d(PB)/dp = b/2V, d(QB)/dq = c/2V, d(RB)/dr = b/2V, and each group
+    // is proportional to 1/V (d/d(V/1000) of it is -group/(V/1000)).
+    const double b2v = BWING * 0.5 / (U[kSpeedKfps] * 1000.0), c2v = CWING * 0.5 / (U[kSpeedKfps] * 1000.0);
+    const double u8 = U[kSpeedKfps];
+    dC(1, kRollRate) += rd.CFYP * b2v;
+    dC(1, kYawRate) += rd.CFYR * b2v;
+    dC(1, kSpeedKfps) -= (rd.CFYP * g.PB + rd.CFYR * g.RB) / u8;
+    dC(3, kRollRate) += rd.CMLP * b2v;
+    dC(3, kYawRate) += rd.CMLR * b2v;
+    dC(3, kSpeedKfps) -= (rd.CMLP * g.PB + rd.CMLR * g.RB) / u8;
+    dC(4, kPitchRate) += rd.CMMQ * c2v;
+    dC(4, kSpeedKfps) -= rd.CMMQ * g.QB / u8;
+    dC(5, kRollRate) += rd.CMNP * b2v;
+    dC(5, kYawRate) += rd.CMNR * b2v;
+    dC(5, kSpeedKfps) -= (rd.CMNP * g.PB + rd.CMNR * g.RB) / u8;
+    return {a.CX + t.CX.v, a.CY + t.CY.v, a.CZ + t.CZ.v, a.CLM + t.CLM.v, a.CMM + t.CMM.v, a.CNM + t.CNM.v};
 }
 
 // FUNX: the equations of motion (spec section 5).
@@ -311,7 +493,6 @@ std::array<double, 8> funx(const std::array<double, 8>& U, const Totals<double>&
 // in degrees (a factor 1/DEGRAD on their derivatives), V/1000 in thousands (a factor 1000).
 std::array<double, 8> funx_with_jacobian(const std::array<double, 8>& U, const Totals<double>& C,
                                          const CoefficientGradients& dC, Eigen::Matrix<double, 8, 16>& J) {
-    const std::array<double, 8> F = funx(U, C);
     const double V = U[7] * 1000.0;
     const double P = U[2], Q = U[3], R = U[4];
     const double al = U[0] / DEGRAD, be = U[1] / DEGRAD, th = U[5] / DEGRAD, ph = U[6] / DEGRAD;
@@ -322,6 +503,16 @@ std::array<double, 8> funx_with_jacobian(const std::array<double, 8>& U, const T
     const double ay = K1V * C.CY + G_V * (CTHE * SPHI);
     const double az = K1V * C.CZ + G_V * (CTHE * CPHI);
     const double TTHE = STHE / CTHE;
+    // F itself, the same expressions as funx (sharing the trigonometry).
+    std::array<double, 8> F;
+    F[0] = DEGRAD * (Q + (-(ax + R * SB) * SA + (az - P * SB) * CA) / CB);
+    F[1] = DEGRAD * (-(ax * SB + R) * CA + ay * CB - (az * SB - P) * SA);
+    F[2] = -K12 * (Q * R) + K13 * (P * Q) + (K14 * (C.CLM + K7 * C.CNM)) * V2;
+    F[3] = (K8 * C.CMM) * V2 + K9 * (P * R) + K10 * (R * R - P * P);
+    F[4] = K15 * (P * Q) - K16 * (Q * R) + (K17 * (K5 * C.CLM + C.CNM)) * V2;
+    F[5] = DEGRAD * (Q * CPHI - R * SPHI);
+    F[6] = DEGRAD * (P + TTHE * (Q * SPHI + R * CPHI));
+    F[7] = U[7] * ((ax * CA + az * SA) * CB + ay * SB);
     const double deg = 1.0 / DEGRAD;  // d(rad)/d(deg)
     constexpr double kfps = 1000.0;   // dV/d(V/1000)
 
@@ -393,16 +584,12 @@ std::array<double, 8> funx_with_jacobian(const std::array<double, 8>& U, const T
     Au(2, kSpeedKfps) = az_V * kfps;
     Fu += Fa.lazyProduct(Au);  // small fixed sizes: coefficient-based, not Eigen's blocked GEMM
 
-    // dF/dC: through ax, ay, az (K1 V per unit CX, CY, CZ) and the moment equations.
-    Eigen::Matrix<double, 8, 6> Fc = Eigen::Matrix<double, 8, 6>::Zero();
-    Fc.leftCols<3>() = Fa * K1V;
-    Fc(2, 3) = K14 * V2;
-    Fc(2, 5) = K14 * K7 * V2;
-    Fc(3, 4) = K8 * V2;
-    Fc(4, 3) = K17 * K5 * V2;
-    Fc(4, 5) = K17 * V2;
-
-    J = Fc.lazyProduct(dC);
+    // dF/dC: through ax, ay, az (K1 V per unit CX, CY, CZ), and the moment equations' own
+    // CLM, CMM, CNM terms (rows 3-5), written out rather than as a mostly-zero 8x6 product.
+    J = Fa.lazyProduct(K1V * dC.topRows<3>());
+    J.row(2) += (K14 * V2) * (dC.row(3) + K7 * dC.row(5));
+    J.row(3) += (K8 * V2) * dC.row(4);
+    J.row(4) += (K17 * V2) * (K5 * dC.row(3) + dC.row(5));
     J.leftCols<8>() += Fu;
     return F;
 }
