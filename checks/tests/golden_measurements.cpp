@@ -111,6 +111,17 @@ double cmmq(double alpha_deg, bool new_fit) {
     return double(new_fit ? reference::CMMQ_NEW<long double>(ral * 57.29577951L) : reference::CMMQ_OLD<long double>(ral));
 }
 
+// Hopf points below alpha 18 deg on the branch from the trim (the two halves from the start
+// point; not the branches switched onto at its branch points).
+double low_alpha_hopf_count(const std::string& run) {
+    const auto& r = thesis_run(run);
+    double n = 0;
+    for (int b = 0; b < 2 && b < static_cast<int>(r.branches.size()); ++b)
+        for (const auto& s : r.branches[b].branch.special)
+            n += s.type == PointType::HB && alpha(s) < 18 && stable_side(s);
+    return n;
+}
+
 double max_parameter(const std::string& run) {
     double m = -1e9;
     for (const auto& p : all_points(thesis_run(run))) m = std::max(m, p.lambda);
@@ -157,14 +168,8 @@ const std::map<std::string, std::function<double()>>& claim_measurements() {
              return double(h > st.lo && h < st.hi);
          }},
         // Old versus new Cmq.
-        {"C1.old_cmq_low_alpha_hopf_count", [] {
-             return double(specials(thesis_run("low_alpha_elevator_old_cmq"), PointType::HB,
-                                    [](const SpecialPoint& s) { return alpha(s) < 18 && stable_side(s); }).size());
-         }},
-        {"C1.new_cmq_low_alpha_hopf_count", [] {
-             return double(specials(thesis_run("low_alpha_elevator"), PointType::HB,
-                                    [](const SpecialPoint& s) { return alpha(s) < 18 && stable_side(s); }).size());
-         }},
+        {"C1.old_cmq_low_alpha_hopf_count", [] { return low_alpha_hopf_count("low_alpha_elevator_old_cmq"); }},
+        {"C1.new_cmq_low_alpha_hopf_count", [] { return low_alpha_hopf_count("low_alpha_elevator"); }},
         {"C2.new_cmq_stable_rudder_width", [] { return stable_stretch("spin_rudder", 60, 90).width(); }},
         {"C2.old_cmq_stable_rudder_width", [] { return stable_stretch("spin_rudder_old_cmq", 60, 90).width(); }},
         {"C3.new_cmq_less_negative_over_stable_spin_alphas", [] {

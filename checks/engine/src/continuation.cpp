@@ -4,6 +4,7 @@
 #include "f15/engine/continuation.hpp"
 
 #include <Eigen/Dense>
+#include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 #include <cmath>
 #include <limits>
@@ -262,19 +263,33 @@ void Continuer::scan(const Eval& A, const Eval& B, double h, int depth) {
 void Continuer::add_branch_point(const Eval& A, const Eval& B, double h) {
     const Eval e = locate(A, B, h, [](const Eval& q) { return q.det; });
     SpecialPoint sp = make_special(PointType::BP, e, A, B);
-    // The other branch: the null space of [fu fl] is two-dimensional at a simple branch point;
-    // its direction is the null vector orthogonal to this branch's tangent.
+    // The other branch: at a simple branch point [fu fl] has a two-dimensional null space, one
+    // direction of which is this branch's tangent t; the other is the null vector of the bordered
+    // matrix [fu fl; t^T] (singular exactly there: that is the BP test). Unlike the two smallest
+    // singular vectors of [fu fl], it does not depend on how the states are scaled.
     Vector f, fl;
     Matrix fu;
     p_.jacobians(u_of(e.x), lambda_of(e.x), f, fu, fl);
-    Matrix J(n_, n_ + 1);
-    J << fu, fl;
-    Eigen::JacobiSVD<Matrix> svd(J, Eigen::ComputeFullV);
-    const Matrix V = svd.matrixV();
-    const Vector v1 = V.col(n_), v2 = V.col(n_ - 1);  // the two smallest singular values
-    Vector other = v1 - v1.dot(e.t) * e.t;
-    const Vector other2 = v2 - v2.dot(e.t) * e.t;
-    if (other2.norm() > other.norm()) other = other2;
+    Matrix M(n_ + 1, n_ + 1);
+    M.topLeftCorner(n_, n_) = fu;
+    M.topRightCorner(n_, 1) = fl;
+    M.row(n_) = e.t.transpose();
+    Eigen::JacobiSVD<Matrix> svd(M, Eigen::ComputeFullV);
+    Vector other = svd.matrixV().col(n_);
+    // At a symmetry-breaking pitchfork the other branch leaves along the eigenvector of fu for the
+    // eigenvalue that crosses zero (with no parameter component). Where the located point and
+    // the scaling leave the bordered null vector ambiguous, that eigenvector is taken if it is
+    // the closer null vector of [fu fl].
+    Eigen::EigenSolver<Matrix> es(fu);
+    int k0 = 0;
+    for (int k = 1; k < n_; ++k)
+        if (std::abs(es.eigenvalues()[k]) < std::abs(es.eigenvalues()[k0])) k0 = k;
+    if (es.eigenvalues()[k0].imag() == 0.0 && std::abs(es.eigenvalues()[k0]) <= 1e-6 * fu.norm()) {
+        Vector w = Vector::Zero(n_ + 1);
+        w.head(n_) = es.eigenvectors().col(k0).real().normalized();
+        // Keep it only if it is a new direction (not this branch's own tangent).
+        if (std::abs(w.dot(e.t)) < 0.5) other = w;
+    }
     sp.switch_direction = other.normalized();
     branch_points_.push_back(e.x);
     branch_.special.push_back(sp);
