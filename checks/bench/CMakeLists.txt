@@ -3,3 +3,8 @@
 # issue's targets afterwards. Not a test (timings depend on the machine): run it by hand.
 add_executable(f15_bench bench_model.cpp)
 target_link_libraries(f15_bench PRIVATE f15_model f15_reference benchmark::benchmark)
+
+# f15_bench_runs: wall time of every equilibrium run file of the thesis (the continuation's speed).
+add_executable(f15_bench_runs bench_runs.cpp)
+target_link_libraries(f15_bench_runs PRIVATE f15_aircraft)
+target_compile_definitions(f15_bench_runs PRIVATE F15_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
