@@ -12,4 +12,7 @@ std::string eval_help_footer();
 // (a malformed run file, a start that does not converge); nothing half-written is left.
 int run_run(const std::string& run_file, const std::string& out_dir, std::ostream& err);
 
+// `f15check simulate RUNFILE --out DIR`: exit 0 with history.csv and events.json written, or 2.
+int run_simulate(const std::string& run_file, const std::string& out_dir, std::ostream& err);
+
 }  // namespace f15::cli

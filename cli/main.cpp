@@ -20,10 +20,17 @@ int main(int argc, char** argv) {
     run->add_option("RUNFILE", run_file, "run file (JSON, schema f15check-run/1)")->required();
     run->add_option("--out", out_dir, "output folder (created if needed)")->required();
 
+    auto* simulate = app.add_subcommand("simulate", "Integrate a simulation run file (time history with control steps) "
+                                                    "and write history.csv and events.json into --out");
+    std::string sim_file, sim_out;
+    simulate->add_option("RUNFILE", sim_file, "run file (JSON, kind simulation)")->required();
+    simulate->add_option("--out", sim_out, "output folder (created if needed)")->required();
+
     CLI11_PARSE(app, argc, argv);
     try {
         if (app.got_subcommand(eval)) return f15::cli::run_eval(std::cin, std::cout, std::cerr);
         if (app.got_subcommand(run)) return f15::cli::run_run(run_file, out_dir, std::cerr);
+        if (app.got_subcommand(simulate)) return f15::cli::run_simulate(sim_file, sim_out, std::cerr);
     } catch (const std::exception& e) {
         std::cerr << "f15check: " << e.what() << "\n";
         return 2;

@@ -6,63 +6,10 @@
 #include <sstream>
 
 #include "f15/model/domain.hpp"
+#include "json_reader.hpp"
 
 namespace f15::aircraft {
-namespace {
-
 using nlohmann::json;
-
-class Reader {
-public:
-    explicit Reader(std::string source) : source_(std::move(source)) {}
-
-    [[noreturn]] void fail(const std::string& field, const std::string& what) const {
-        throw RunFileError(source_ + ": " + field + ": " + what);
-    }
-    const json& need(const json& obj, const std::string& key, const std::string& where) const {
-        if (!obj.contains(key)) fail(where + key, "missing");
-        return obj.at(key);
-    }
-    void only(const json& obj, std::initializer_list<const char*> keys, const std::string& where) const {
-        for (const auto& item : obj.items()) {
-            bool ok = false;
-            std::string allowed;
-            for (const char* k : keys) {
-                ok = ok || item.key() == k;
-                allowed += std::string(allowed.empty() ? "" : ", ") + k;
-            }
-            if (!ok) fail(where + item.key(), "unknown field (allowed: " + allowed + ")");
-        }
-    }
-    double number(const json& v, const std::string& field, double lo = -INFINITY, double hi = INFINITY) const {
-        if (!v.is_number()) fail(field, "must be a number");
-        const double x = v.get<double>();
-        if (!std::isfinite(x)) fail(field, "must be finite");
-        if (x < lo || x > hi) {
-            std::ostringstream os;
-            os << x << " is outside the allowed range [" << lo << ", " << hi << "]";
-            fail(field, os.str());
-        }
-        return x;
-    }
-    std::string string(const json& v, const std::string& field) const {
-        if (!v.is_string()) fail(field, "must be a string");
-        return v.get<std::string>();
-    }
-    template <class Vec>
-    Vec vector8(const json& v, const std::string& field) const {
-        if (!v.is_array() || v.size() != 8) fail(field, "must be an array of 8 numbers");
-        Vec out;
-        for (int i = 0; i < 8; ++i) out[i] = number(v[i], field + "[" + std::to_string(i) + "]");
-        return out;
-    }
-    const std::string& source() const { return source_; }
-
-private:
-    std::string source_;
-};
-
-}  // namespace
 
 int parameter_index(const std::string& name, const std::string& where) {
     std::string allowed;
@@ -74,7 +21,7 @@ int parameter_index(const std::string& name, const std::string& where) {
 }
 
 RunSpec parse_run(const json& doc, const std::string& source) {
-    const Reader r(source);
+    const JsonReader r(source);
     if (!doc.is_object()) r.fail("(top level)", "must be a JSON object");
     r.only(doc, {"schema", "name", "description", "claims", "kind", "variant", "overrides", "start", "parameter",
                  "range", "direction", "settings", "branch_switching", "max_branches"}, "");
