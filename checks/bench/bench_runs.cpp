@@ -1,7 +1,7 @@
-// Speed of the continuation: every equilibrium run file of the thesis (checks/f15/runs, or the
-// folder given as the first argument), each executed 5 times; prints the median wall time per
-// run, its points, points per second and time per point, and the total against the issue's
-// target (all the thesis's equilibrium runs together in under 2 s).
+// Speed of the analysis: every equilibrium run file of the thesis (checks/f15/runs) and every
+// simulation (checks/f15/simulations), each executed 5 times; prints the median wall time per
+// run with its points (or integrator steps) and the totals against the issues' targets: all the
+// equilibrium runs together in under 2 s, all the simulations together in under 1 s.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -10,19 +10,26 @@
 #include <vector>
 
 #include "f15/aircraft/equilibrium_run.hpp"
+#include "f15/aircraft/simulation.hpp"
 
 namespace {
 constexpr int kRepetitions = 5;
 constexpr double kTargetTotalSeconds = 2.0;
+constexpr double kTargetSimulationSeconds = 1.0;
+
+std::vector<std::filesystem::path> json_files(const std::filesystem::path& dir) {
+    std::vector<std::filesystem::path> files;
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+        if (e.path().extension() == ".json") files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    return files;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
     namespace fs = std::filesystem;
-    const fs::path dir = argc > 1 ? fs::path(argv[1]) : fs::path(F15_SOURCE_DIR) / "checks/f15/runs";
-    std::vector<fs::path> files;
-    for (const auto& e : fs::directory_iterator(dir))
-        if (e.path().extension() == ".json") files.push_back(e.path());
-    std::sort(files.begin(), files.end());
+    const fs::path root = argc > 1 ? fs::path(argv[1]) : fs::path(F15_SOURCE_DIR);
+    const auto files = json_files(root / "checks/f15/runs");
     std::printf("%-36s %9s %8s %12s %12s %9s\n", "run", "branches", "points", "median_ms", "points_per_s", "us_per_pt");
     double total_s = 0.0;
     long total_points = 0;
@@ -46,5 +53,28 @@ int main(int argc, char** argv) {
                 1e6 * total_s / total_points);
     std::printf("all %zu equilibrium runs in %.3f s: target < %.1f s %s\n", files.size(), total_s, kTargetTotalSeconds,
                 total_s < kTargetTotalSeconds ? "met" : "NOT met");
+
+    std::printf("\n%-36s %9s %8s %12s %12s\n", "simulation", "sim_s", "steps", "median_ms", "us_per_step");
+    double sim_total = 0.0;
+    long sim_steps = 0;
+    const auto sims = json_files(root / "checks/f15/simulations");
+    for (const auto& f : sims) {
+        const auto spec = f15::aircraft::read_simulation_file(f);
+        std::vector<double> times;
+        f15::aircraft::SimulationResult r;
+        for (int k = 0; k < kRepetitions; ++k) {
+            const auto t0 = std::chrono::steady_clock::now();
+            r = f15::aircraft::simulate(spec);
+            times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        }
+        std::sort(times.begin(), times.end());
+        const double t = times[kRepetitions / 2];
+        sim_total += t;
+        sim_steps += r.steps;
+        std::printf("%-36s %9.0f %8ld %12.2f %12.2f\n", spec.name.c_str(), r.t.empty() ? 0.0 : r.t.back(), r.steps, 1e3 * t, 1e6 * t / r.steps);
+    }
+    std::printf("%-36s %9s %8ld %12.2f %12.2f\n", "TOTAL", "", sim_steps, 1e3 * sim_total, 1e6 * sim_total / sim_steps);
+    std::printf("all %zu simulations in %.3f s: target < %.1f s %s\n", sims.size(), sim_total, kTargetSimulationSeconds,
+                sim_total < kTargetSimulationSeconds ? "met" : "NOT met");
     return 0;
 }

@@ -15,6 +15,10 @@ namespace {
 using engine::PointType;
 using engine::SpecialPoint;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// The Table I spin (MODEL-SPEC.md 14(c)): alpha 72.44 deg, r 1.932 rad/s.
+constexpr double kTableOneAlpha = 72.4384;
+constexpr double kTableOneYawRate = 1.93209;
+double finite_or_nan(double t) { return std::isfinite(t) ? t : kNaN; }
 
 double alpha(const SpecialPoint& s) { return s.u[model::kAlphaDeg]; }
 bool stable_side(const SpecialPoint& s) { return s.unstable_before == 0 || s.unstable_after == 0; }
@@ -267,6 +271,37 @@ const std::map<std::string, std::function<double()>>& claim_measurements() {
         {"V5.less_vectoring_at_29p2klbf", [] {
              return double(hopf("spin_yaw_vector_29p2", 60, 75).lambda < hopf("spin_yaw_vector_8p3", 60, 75).lambda);
          }},
+        // Time histories from the stable spin at elevator -19.14 deg (checks/f15/simulations).
+        {"S1.elevator_neutral_spins_lower", [] { return double(mean_over(thesis_simulation("spin_elevator_neutral"), 0, 10, 40) < kTableOneAlpha); }},
+        {"S1.elevator_full_negative_spins_higher", [] { return double(mean_over(thesis_simulation("spin_elevator_full_negative"), 0, 5, 25) > kTableOneAlpha); }},
+        {"S1.no_recovery_within_60s", [] {
+             return double(event_time(thesis_simulation("spin_elevator_neutral"), "recovery") > 60 &&
+                           event_time(thesis_simulation("spin_elevator_full_negative"), "recovery") > 60);
+         }},
+        {"S2.antispin_rudder_recovery_s", [] { return finite_or_nan(event_time(thesis_simulation("spin_rudder_antispin"), "recovery")); }},
+        {"S2.prospin_rudder_recovers", [] { return double(std::isfinite(event_time(thesis_simulation("spin_rudder_prospin"), "recovery"))); }},
+        {"S3.aileron_with_spin_raises_alpha", [] { return double(mean_over(thesis_simulation("spin_aileron_with"), 0, 20, 40) > kTableOneAlpha); }},
+        {"S3.aileron_against_spin_lowers_alpha", [] { return double(mean_over(thesis_simulation("spin_aileron_against"), 0, 20, 40) < kTableOneAlpha); }},
+        {"S3.no_recovery_with_ailerons", [] {
+             return double(!std::isfinite(event_time(thesis_simulation("spin_aileron_with"), "recovery")) &&
+                           !std::isfinite(event_time(thesis_simulation("spin_aileron_against"), "recovery")));
+         }},
+        {"T3.thrust_alone_stays_in_spin", [] { return double(!std::isfinite(event_time(thesis_simulation("spin_thrust_max"), "recovery"))); }},
+        {"A6.right_engine_12klbf_no_recovery_within_60s", [] { return double(event_time(thesis_simulation("spin_right_engine_12"), "recovery") > 60); }},
+        {"A6.right_engine_25klbf_recovery_s", [] { return finite_or_nan(event_time(thesis_simulation("spin_right_engine_25"), "recovery")); }},
+        {"V3.nose_up_alpha_near_90", [] { return mean_over(thesis_simulation("spin_pitch_vector_nose_up"), 0, 60, 120); }},
+        {"V3.nose_up_yaw_rate_stops", [] { return std::abs(mean_over(thesis_simulation("spin_pitch_vector_nose_up"), model::kYawRate, 60, 120)); }},
+        {"V3.nose_down_yaw_rate_rises", [] {
+             return double(mean_over(thesis_simulation("spin_pitch_vector_nose_down"), model::kYawRate, 20, 60) > kTableOneYawRate);
+         }},
+        {"V6.yaw_vector_5_recovers", [] { return double(std::isfinite(event_time(thesis_simulation("spin_yaw_vector_5"), "recovery"))); }},
+        {"V6.yaw_vector_10_faster_than_5", [] {
+             return double(event_time(thesis_simulation("spin_yaw_vector_10"), "recovery") < event_time(thesis_simulation("spin_yaw_vector_5"), "recovery"));
+         }},
+        {"V6.yaw_vector_20_faster_than_10", [] {
+             return double(event_time(thesis_simulation("spin_yaw_vector_20"), "recovery") < event_time(thesis_simulation("spin_yaw_vector_10"), "recovery"));
+         }},
+        {"V6.yaw_vector_20_spins_the_other_way", [] { return double(std::isfinite(event_time(thesis_simulation("spin_yaw_vector_20"), "spin_direction_change"))); }},
         // Model notes.
         {"M3.max_thrust_to_weight", [] { return max_parameter("low_alpha_thrust") / 37.0; }},
     };

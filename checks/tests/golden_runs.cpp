@@ -16,6 +16,29 @@ const aircraft::RunResult& thesis_run(const std::string& name) {
     return it->second;
 }
 
+const aircraft::SimulationResult& thesis_simulation(const std::string& name) {
+    static std::map<std::string, aircraft::SimulationResult> cache;
+    auto it = cache.find(name);
+    if (it == cache.end()) {
+        const auto spec = aircraft::read_simulation_file(std::string(F15_SOURCE_DIR) + "/checks/f15/simulations/" + name + ".json");
+        it = cache.emplace(name, aircraft::simulate(spec)).first;
+    }
+    return it->second;
+}
+
+double mean_over(const aircraft::SimulationResult& r, int k, double t0, double t1) {
+    double sum = 0.0;
+    int n = 0;
+    for (std::size_t i = 0; i < r.t.size(); ++i)
+        if (r.t[i] >= t0 && r.t[i] <= t1) sum += r.x[i][k], ++n;
+    return n ? sum / n : std::numeric_limits<double>::quiet_NaN();
+}
+
+double event_time(const aircraft::SimulationResult& r, const std::string& type) {
+    const auto* e = aircraft::first_event(r, type);
+    return e ? e->t : std::numeric_limits<double>::infinity();
+}
+
 std::vector<engine::SpecialPoint> specials(const aircraft::RunResult& r, engine::PointType type,
                                            const std::function<bool(const engine::SpecialPoint&)>& where) {
     std::vector<engine::SpecialPoint> out;

@@ -5,11 +5,21 @@
 #include <string>
 
 #include "f15/aircraft/equilibrium_run.hpp"
+#include "f15/aircraft/simulation.hpp"
 
 namespace f15::checks {
 
 // The result of checks/f15/runs/NAME.json (computed on first use, then cached).
 const aircraft::RunResult& thesis_run(const std::string& name);
+
+// The result of checks/f15/simulations/NAME.json (computed on first use, then cached).
+const aircraft::SimulationResult& thesis_simulation(const std::string& name);
+
+// Mean of state component k over [t0, t1] of a simulation's output grid.
+double mean_over(const aircraft::SimulationResult& r, int k, double t0, double t1);
+
+// The time of the first event of a type, or +infinity.
+double event_time(const aircraft::SimulationResult& r, const std::string& type);
 
 // All special points of one type whose state satisfies `where` (default: all).
 std::vector<engine::SpecialPoint> specials(const aircraft::RunResult& r, engine::PointType type,

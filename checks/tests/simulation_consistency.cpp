@@ -1,0 +1,136 @@
+// The simulator against the analysis (label `simulation`): an equilibrium the analysis calls
+// stable stays put; one it calls unstable departs with the growth rate and frequency of its
+// critical eigenvalue pair; and the integrator tolerance used for the golden runs is set by a
+// convergence study of the event times.
+#include <Eigen/Eigenvalues>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <iostream>
+
+#include "f15/aircraft/equilibrium_problem.hpp"
+#include "f15/aircraft/simulation.hpp"
+#include "f15/engine/continuation.hpp"
+
+using namespace f15;
+
+namespace {
+
+model::ParamVector spin_params(double elevator) {
+    model::ParamVector p;
+    p << elevator, 0, 0, 4.15, 4.15, 0, 0, 8.3;
+    return p;
+}
+
+model::StateVector equilibrium(const model::StateVector& guess, const model::ParamVector& p) {
+    const aircraft::EquilibriumProblem problem(model::FastModel{}, p, model::kElevatorDeg);
+    return engine::solve_equilibrium(problem, guess, p[model::kElevatorDeg]);
+}
+
+aircraft::SimulationSpec free_flight(const model::StateVector& u, const model::ParamVector& p, double duration) {
+    aircraft::SimulationSpec s;
+    s.name = "free";
+    s.start_state = u;
+    s.start_params = p;
+    s.duration = duration;
+    s.output_step = 0.01;
+    return s;
+}
+
+const model::StateVector kTableOneGuess =
+    (model::StateVector() << 72.4384, -4.6754, 0.61204, -0.0875, 1.93209, -17.56, -2.593, 0.232923).finished();
+
+}  // namespace
+
+TEST_CASE("started on the stable Table I spin, the simulation stays there", "[simulation]") {
+    const auto p = spin_params(-19.14);
+    const auto u = equilibrium(kTableOneGuess, p);
+    const auto r = aircraft::simulate(free_flight(u, p, 30.0));
+    double worst = 0.0;
+    for (const auto& x : r.x) worst = std::max(worst, (x - u).lpNorm<Eigen::Infinity>());
+    std::cout << "[simulation] Table I spin held 30 s: largest departure " << worst << "\n";
+    // The integrator's local tolerance is 1e-9; the equilibrium is stable, so errors do not grow.
+    CHECK(worst < 1e-6);
+    CHECK(r.completed);
+}
+
+TEST_CASE("started off the unstable spin at elevator 0, it departs with the predicted growth and frequency",
+          "[simulation]") {
+    const auto p = spin_params(0.0);
+    const model::StateVector guess =
+        (model::StateVector() << 64.2911, -6.7125, 0.76301, -0.09008, 1.59285, -25.5598, -3.2367, 0.238013).finished();
+    const auto u = equilibrium(guess, p);
+    const model::FastModel m;
+    model::Jacobians jac;
+    m.rhs_and_jacobians(u, p, jac);
+    Eigen::EigenSolver<model::StateJacobian> es(jac.states);
+    int k = 0;
+    for (int i = 1; i < 8; ++i)
+        if (es.eigenvalues()[i].real() > es.eigenvalues()[k].real()) k = i;
+    const double sigma = es.eigenvalues()[k].real(), omega = std::abs(es.eigenvalues()[k].imag());
+    REQUIRE(sigma > 0.0);
+    // Perturb along the real part of the critical eigenvector only, small enough to stay linear
+    // over the run (exp(sigma 30 s) = 25 times 1e-6 of the state).
+    const model::StateVector mode = es.eigenvectors().col(k).real();
+    auto spec = free_flight(u, p, 30.0);
+    spec.perturbation = 1e-6 * mode / mode.lpNorm<Eigen::Infinity>();
+    const auto r = aircraft::simulate(spec);
+    // Maxima of the alpha deviation: their spacing is the period, their ratio the growth.
+    std::vector<double> tmax, amax;
+    for (std::size_t i = 1; i + 1 < r.x.size(); ++i) {
+        const double a0 = r.x[i - 1][0] - u[0], a1 = r.x[i][0] - u[0], a2 = r.x[i + 1][0] - u[0];
+        if (a1 > a0 && a1 >= a2 && a1 > 0) {
+            // Parabola through the three samples: the maximum between grid points.
+            const double d = a0 - 2 * a1 + a2;
+            const double shift = d != 0 ? 0.5 * (a0 - a2) / d : 0.0;
+            tmax.push_back(r.t[i] + shift * 0.01);
+            amax.push_back(a1 - 0.25 * (a0 - a2) * shift);
+        }
+    }
+    REQUIRE(tmax.size() >= 8);
+    const std::size_t a = 2, b = tmax.size() - 2;  // skip the first maxima (other modes' transients)
+    const double period = (tmax[b] - tmax[a]) / double(b - a);
+    const double growth = std::log(amax[b] / amax[a]) / (tmax[b] - tmax[a]);
+    std::cout << "[simulation] unstable spin at elevator 0: eigenvalue " << sigma << " +/- " << omega
+              << "i; simulated growth " << growth << ", frequency " << 2 * M_PI / period << "\n";
+    // The 1 %.
+    CHECK(growth == Approx(sigma).epsilon(0.01));
+    CHECK(2 * M_PI / period == Approx(omega).epsilon(0.01));
+}
+
+TEST_CASE("convergence study: event times stop moving as the tolerance is tightened", "[simulation]") {
+    // The golden runs use 1e-9 (absolute and relative). Halving the tolerance step by step, the
+    // recovery time of the anti-spin rudder scenario must settle well below the thesis's reading
+    // precision of event times (2 s): here, to 1e-3 s between 1e-9 and 1e-11.
+    const auto p = spin_params(-19.14);
+    aircraft::SimulationSpec s;
+    s.name = "convergence";
+    s.start_state = kTableOneGuess;
+    s.start_params = p;
+    s.start_at_equilibrium = true;
+    s.controls = {{0.0, {{model::kRudderDeg, 30.0}}}};
+    s.duration = 20.0;
+    s.output_step = 0.1;
+    double previous = 0.0, at_1e9 = 0.0, at_1e11 = 0.0;
+    std::cout << "[simulation] convergence of the anti-spin rudder recovery time\n  tolerance   recovery_s   steps   change_s\n";
+    for (double tol = 1e-6; tol >= 0.99e-11; tol /= 10.0) {
+        s.abs_tolerance = s.rel_tolerance = tol;
+        const auto r = aircraft::simulate(s);
+        const auto* e = aircraft::first_event(r, "recovery");
+        REQUIRE(e != nullptr);
+        std::printf("  %9.0e %12.6f %7ld %10.2e\n", tol, e->t, r.steps, previous ? e->t - previous : 0.0);
+        if (std::abs(tol - 1e-9) < 1e-12) at_1e9 = e->t;
+        if (std::abs(tol - 1e-11) < 1e-14) at_1e11 = e->t;
+        previous = e->t;
+    }
+    CHECK(std::abs(at_1e9 - at_1e11) < 1e-3);
+}
+
+TEST_CASE("a simulation is deterministic: the same run twice gives identical histories", "[simulation]") {
+    const auto p = spin_params(-19.14);
+    aircraft::SimulationSpec s = free_flight(kTableOneGuess, p, 10.0);
+    s.start_at_equilibrium = true;
+    s.controls = {{0.0, {{model::kRudderDeg, 30.0}}}};
+    const auto a = aircraft::simulate(s), b = aircraft::simulate(s);
+    REQUIRE(a.x.size() == b.x.size());
+    for (std::size_t i = 0; i < a.x.size(); ++i) CHECK((a.x[i].array() == b.x[i].array()).all());
+}
