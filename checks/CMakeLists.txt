@@ -6,3 +6,4 @@ target_link_libraries(f15_spec_eval PUBLIC f15_model Boost::headers nlohmann_jso
 
 add_subdirectory(engine)
 add_subdirectory(f15)
+add_subdirectory(golden)

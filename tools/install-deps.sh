@@ -9,6 +9,7 @@ packages=(
   nlohmann-json3-dev   # JSON for run, golden and spec files
   libcli11-dev         # command-line parsing for f15check
   libbenchmark-dev     # Google Benchmark, for the benchmark binary only
+  gnuplot-nox          # the validation report's figures (SVG)
 )
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi

@@ -5,8 +5,8 @@
 #include <map>
 #include <string>
 
-namespace f15::checks {
+namespace f15::golden {
 
 const std::map<std::string, std::function<double()>>& claim_measurements();
 
-}  // namespace f15::checks
+}  // namespace f15::golden

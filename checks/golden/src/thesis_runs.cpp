@@ -1,16 +1,26 @@
-#include "golden_runs.hpp"
+#include "f15/golden/thesis_runs.hpp"
 
 #include <limits>
 
 #include "f15/aircraft/equilibrium_problem.hpp"
 
-namespace f15::checks {
+namespace f15::golden {
+
+namespace {
+std::string& root() {
+    static std::string r = F15_SOURCE_DIR;
+    return r;
+}
+}  // namespace
+
+void set_repository_root(const std::string& path) { root() = path; }
+const std::string& repository_root() { return root(); }
 
 const aircraft::RunResult& thesis_run(const std::string& name) {
     static std::map<std::string, aircraft::RunResult> cache;
     auto it = cache.find(name);
     if (it == cache.end()) {
-        const auto spec = aircraft::read_run_file(std::string(F15_SOURCE_DIR) + "/checks/f15/runs/" + name + ".json");
+        const auto spec = aircraft::read_run_file(repository_root() + "/checks/f15/runs/" + name + ".json");
         it = cache.emplace(name, aircraft::run_equilibrium(spec)).first;
     }
     return it->second;
@@ -20,7 +30,7 @@ const aircraft::SimulationResult& thesis_simulation(const std::string& name) {
     static std::map<std::string, aircraft::SimulationResult> cache;
     auto it = cache.find(name);
     if (it == cache.end()) {
-        const auto spec = aircraft::read_simulation_file(std::string(F15_SOURCE_DIR) + "/checks/f15/simulations/" + name + ".json");
+        const auto spec = aircraft::read_simulation_file(repository_root() + "/checks/f15/simulations/" + name + ".json");
         it = cache.emplace(name, aircraft::simulate(spec)).first;
     }
     return it->second;
@@ -67,4 +77,4 @@ model::StateVector equilibrium_at(const aircraft::RunResult& r, double lambda,
     return engine::solve_equilibrium(problem, best->u, lambda, r.spec.settings);
 }
 
-}  // namespace f15::checks
+}  // namespace f15::golden

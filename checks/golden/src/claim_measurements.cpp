@@ -1,4 +1,4 @@
-#include "golden_measurements.hpp"
+#include "f15/golden/claim_measurements.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -7,9 +7,9 @@
 
 #include "f15/aircraft/equilibrium_problem.hpp"
 #include "f15/reference/model.hpp"
-#include "golden_runs.hpp"
+#include "f15/golden/thesis_runs.hpp"
 
-namespace f15::checks {
+namespace f15::golden {
 namespace {
 
 using engine::PointType;
@@ -308,4 +308,4 @@ const std::map<std::string, std::function<double()>>& claim_measurements() {
     return m;
 }
 
-}  // namespace f15::checks
+}  // namespace f15::golden

@@ -7,7 +7,12 @@
 #include "f15/aircraft/equilibrium_run.hpp"
 #include "f15/aircraft/simulation.hpp"
 
-namespace f15::checks {
+namespace f15::golden {
+
+// The repository the thesis's run files are read from (checks/f15/runs, checks/f15/simulations,
+// golden/); the build's source tree unless set.
+void set_repository_root(const std::string& path);
+const std::string& repository_root();
 
 // The result of checks/f15/runs/NAME.json (computed on first use, then cached).
 const aircraft::RunResult& thesis_run(const std::string& name);
@@ -34,4 +39,4 @@ model::StateVector equilibrium_at(const aircraft::RunResult& r, double lambda,
                                   const std::function<bool(const engine::BranchPoint&)>& where = {},
                                   const model::ModelVariant* variant = nullptr);
 
-}  // namespace f15::checks
+}  // namespace f15::golden

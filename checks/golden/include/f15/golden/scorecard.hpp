@@ -1,0 +1,33 @@
+#pragma once
+// The golden scorecard: every check of golden/thesis_claims.json measured on the thesis's runs
+// and compared with the thesis value. Used by the golden tests and by the validation report.
+#include <limits>
+#include <nlohmann/json_fwd.hpp>
+#include <string>
+#include <vector>
+
+namespace f15::golden {
+
+struct CheckResult {
+    std::string measure, quantity, expect, status, tolerance_reason, cause;
+    double thesis = 0.0, precision = 0.0;
+    double tolerance = 0.0;  // as used: the file's, plus the REAL-literal change where asked
+    double measured = std::numeric_limits<double>::quiet_NaN();
+    double recorded = std::numeric_limits<double>::quiet_NaN();  // the file's "measured", if any
+};
+
+struct ClaimResult {
+    std::string id, statement, where, pending;
+    std::vector<std::string> runs;
+    std::vector<CheckResult> checks;
+    std::string status;  // the worst of its checks', or "pending"
+};
+
+// golden/thesis_claims.json of the repository, parsed; throws std::runtime_error naming the file
+// and the field when it is malformed.
+nlohmann::json load_claims();
+
+// Measures every check (runs the thesis's run files and simulations on first use).
+std::vector<ClaimResult> evaluate_claims(const nlohmann::json& claims);
+
+}  // namespace f15::golden

@@ -1,0 +1,98 @@
+#include "f15/golden/scorecard.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "f15/golden/claim_measurements.hpp"
+#include "f15/golden/thesis_runs.hpp"
+
+namespace f15::golden {
+
+using nlohmann::json;
+
+json load_claims() {
+    const std::string path = repository_root() + "/golden/thesis_claims.json";
+    std::ifstream in(path);
+    if (!in) throw std::runtime_error(path + ": cannot be opened");
+    json doc;
+    try {
+        doc = json::parse(in);
+    } catch (const json::exception& e) {
+        throw std::runtime_error(path + ": not valid JSON: " + e.what());
+    }
+    if (!doc.is_object() || doc.value("schema", "") != "f15check-thesis-claims/1")
+        throw std::runtime_error(path + ": schema: must be \"f15check-thesis-claims/1\"");
+    if (!doc.contains("claims") || !doc["claims"].is_array()) throw std::runtime_error(path + ": claims: must be an array");
+    for (std::size_t i = 0; i < doc["claims"].size(); ++i) {
+        const json& c = doc["claims"][i];
+        const std::string w = path + ": claims[" + std::to_string(i) + "]";
+        for (const char* k : {"id", "statement", "checks"})
+            if (!c.contains(k)) throw std::runtime_error(w + "." + k + ": missing");
+        for (std::size_t j = 0; j < c["checks"].size(); ++j) {
+            const json& k = c["checks"][j];
+            const std::string wk = w + ".checks[" + std::to_string(j) + "]";
+            for (const char* f : {"measure", "thesis", "precision", "tolerance", "expect"})
+                if (!k.contains(f)) throw std::runtime_error(wk + "." + f + ": missing");
+            const std::string e = k["expect"];
+            if (e != "reproduced" && e != "reproduced-within-tolerance" && e != "discrepant")
+                throw std::runtime_error(wk + ".expect: \"" + e + "\" (allowed: reproduced, reproduced-within-tolerance, discrepant)");
+        }
+    }
+    return doc;
+}
+
+namespace {
+int rank(const std::string& status) {
+    return status == "reproduced" ? 0 : status == "reproduced-within-tolerance" ? 1 : 2;
+}
+}  // namespace
+
+std::vector<ClaimResult> evaluate_claims(const json& claims) {
+    const auto& measures = claim_measurements();
+    std::vector<ClaimResult> out;
+    for (const auto& c : claims.at("claims")) {
+        ClaimResult cr;
+        cr.id = c.at("id");
+        cr.statement = c.at("statement");
+        cr.where = c.value("where", "");
+        cr.pending = c.value("pending", "");
+        for (const auto& r : c.value("runs", json::array())) cr.runs.push_back(r);
+        int worst = -1;
+        for (const auto& k : c.at("checks")) {
+            CheckResult r;
+            r.measure = k.at("measure");
+            r.quantity = k.value("quantity", "");
+            r.expect = k.at("expect");
+            r.tolerance_reason = k.value("tolerance_reason", "");
+            r.cause = k.value("cause", "");
+            r.thesis = k.at("thesis");
+            r.precision = k.at("precision");
+            r.tolerance = k.at("tolerance");
+            if (k.contains("measured") && k["measured"].is_number()) r.recorded = k["measured"];
+            const auto it = measures.find(r.measure);
+            if (it == measures.end()) throw std::runtime_error("golden/thesis_claims.json: " + cr.id + ": no measurement named '" + r.measure + "'");
+            r.measured = it->second();
+            if (k.value("tolerance_from", "") == "real_literals") {
+                const auto lit = measures.find(r.measure + "@real_literals");
+                if (lit == measures.end()) throw std::runtime_error("golden/thesis_claims.json: " + cr.id + ": no measurement '" + r.measure + "@real_literals'");
+                r.tolerance += std::abs(r.measured - lit->second());
+            }
+            const double dev = std::abs(r.measured - r.thesis);
+            r.status = !std::isfinite(r.measured) || !(dev <= r.tolerance) ? "discrepant"
+                       : dev <= 0.5 * r.precision                          ? "reproduced"
+                                                                           : "reproduced-within-tolerance";
+            worst = std::max(worst, rank(r.status));
+            cr.checks.push_back(std::move(r));
+        }
+        cr.status = !cr.pending.empty() && cr.checks.empty() ? "pending"
+                    : worst <= 0                             ? "reproduced"
+                    : worst == 1                             ? "reproduced-within-tolerance"
+                                                             : "discrepant";
+        out.push_back(std::move(cr));
+    }
+    return out;
+}
+
+}  // namespace f15::golden
