@@ -28,6 +28,7 @@ find_package(CLI11 REQUIRED)
 add_subdirectory(reference)
 add_subdirectory(model)
 add_subdirectory(checks)
+add_subdirectory(reports)
 add_subdirectory(cli)
 
 if(F15_BUILD_TESTS)

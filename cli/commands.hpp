@@ -15,4 +15,7 @@ int run_run(const std::string& run_file, const std::string& out_dir, std::ostrea
 // `f15check simulate RUNFILE --out DIR`: exit 0 with history.csv and events.json written, or 2.
 int run_simulate(const std::string& run_file, const std::string& out_dir, std::ostream& err);
 
+// `f15check report --out DIR`: the validation report; exit 0, or 2 with the reason.
+int run_report(const std::string& out_dir, const std::string& repository, std::ostream& err);
+
 }  // namespace f15::cli

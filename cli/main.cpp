@@ -26,11 +26,17 @@ int main(int argc, char** argv) {
     simulate->add_option("RUNFILE", sim_file, "run file (JSON, kind simulation)")->required();
     simulate->add_option("--out", sim_out, "output folder (created if needed)")->required();
 
+    auto* report = app.add_subcommand("report", "Write the validation report (index.html, figures, every run's outputs) into --out");
+    std::string report_out, repository;
+    report->add_option("--out", report_out, "output folder (replaced whole when the report is complete)")->required();
+    report->add_option("--repo", repository, "the repository whose run files and golden data to use (default: this build's source tree)");
+
     CLI11_PARSE(app, argc, argv);
     try {
         if (app.got_subcommand(eval)) return f15::cli::run_eval(std::cin, std::cout, std::cerr);
         if (app.got_subcommand(run)) return f15::cli::run_run(run_file, out_dir, std::cerr);
         if (app.got_subcommand(simulate)) return f15::cli::run_simulate(sim_file, sim_out, std::cerr);
+        if (app.got_subcommand(report)) return f15::cli::run_report(report_out, repository, std::cerr);
     } catch (const std::exception& e) {
         std::cerr << "f15check: " << e.what() << "\n";
         return 2;

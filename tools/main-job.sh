@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# The main job on a fresh Debian 12 machine: install, build, and evaluate the model at the
-# thesis's Table I spin (both forms). A later stage replaces this with the validation report.
+# The main job on a fresh Debian 12 machine: install, build, and write the validation report
+# (every thesis run, every time history, the golden scorecard) to report/index.html.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+bash tools/install-deps.sh
 bash tools/build.sh
-echo "== f15check eval at the Table I spin (examples/table1_spin.json)"
-./build/cli/f15check eval < examples/table1_spin.json
-sed 's/"fast"/"reference"/' examples/table1_spin.json | ./build/cli/f15check eval
+./build/cli/f15check report --out report
+echo "The validation report: $(pwd)/report/index.html"

@@ -1,0 +1,107 @@
+// The validation report (label `report`): built whole, it is complete (every claim id, every
+// figure it references exists and is well-formed SVG, no broken links), and its AUTO-07p files
+// read back to the same special points as the JSON.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <unistd.h>
+
+#include "f15/golden/scorecard.hpp"
+#include "f15/reports/auto_format.hpp"
+#include "f15/reports/report.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+// The report, built once into a temporary folder for all the checks below.
+const fs::path& report_dir() {
+    static const fs::path dir = [] {
+        const fs::path d = fs::temp_directory_path() / ("f15check_report_" + std::to_string(::getpid()));
+        std::ostringstream progress;
+        f15::reports::write_report(d, progress);
+        return d;
+    }();
+    // Removed when the test binary exits.
+    static const struct Cleanup {
+        ~Cleanup() {
+            std::error_code ec;
+            fs::remove_all(dir, ec);
+        }
+    } cleanup;
+    return dir;
+}
+
+}  // namespace
+
+TEST_CASE("the report names every claim id with its status", "[report]") {
+    const std::string html = slurp(report_dir() / "index.html");
+    REQUIRE_FALSE(html.empty());
+    const auto claims = f15::golden::load_claims();
+    for (const auto& c : claims.at("claims")) {
+        INFO(c.at("id").get<std::string>());
+        CHECK(html.find("<b>" + c.at("id").get<std::string>() + "</b>") != std::string::npos);
+    }
+    CHECK(html.find("id=\"metadata\"") != std::string::npos);
+    CHECK(html.find("</html>") != std::string::npos);
+}
+
+TEST_CASE("every link and figure of the report resolves, and every figure is SVG", "[report]") {
+    const std::string html = slurp(report_dir() / "index.html");
+    const std::regex ref(R"re((?:src|href)="([^"#][^"]*)")re");
+    int links = 0, figures = 0;
+    for (auto it = std::sregex_iterator(html.begin(), html.end(), ref); it != std::sregex_iterator(); ++it) {
+        const std::string target = (*it)[1];
+        INFO(target);
+        ++links;
+        CHECK(fs::exists(report_dir() / target));
+        if (target.size() > 4 && target.substr(target.size() - 4) == ".svg") {
+            ++figures;
+            const std::string svg = slurp(report_dir() / target);
+            CHECK(svg.rfind("<?xml", 0) == 0);
+            CHECK(svg.find("<svg") != std::string::npos);
+            CHECK(svg.find("</svg>") != std::string::npos);
+        }
+    }
+    // In-page anchors: every #fig-NAME link has its figure.
+    const std::regex anchor(R"re(href="#([^"]+)")re");
+    for (auto it = std::sregex_iterator(html.begin(), html.end(), anchor); it != std::sregex_iterator(); ++it) {
+        INFO((*it)[1]);
+        CHECK(html.find("id=\"" + std::string((*it)[1]) + "\"") != std::string::npos);
+    }
+    CHECK(figures >= 40);  // 26 diagrams and 14 time histories
+    CHECK(links > figures);
+}
+
+TEST_CASE("the AUTO-format files read back to the special points of the JSON", "[report]") {
+    int runs = 0;
+    for (const auto& e : fs::directory_iterator(report_dir() / "runs")) {
+        const std::string name = e.path().filename().string();
+        INFO(name);
+        const auto labels = f15::reports::read_auto_labels(slurp(e.path() / ("b." + name)));
+        const auto specials = nlohmann::json::parse(slurp(e.path() / "special_points.json"));
+        REQUIRE(labels.size() == specials.size());
+        const std::map<std::string, int> code = {{"BP", 1}, {"LP", 2}, {"HB", 3}, {"EP", 9}, {"NS-fit", -4}};
+        for (std::size_t i = 0; i < labels.size(); ++i) {
+            CHECK(labels[i].label == static_cast<int>(i + 1));
+            CHECK(labels[i].type == code.at(specials[i]["type"]));
+            CHECK(labels[i].branch == specials[i]["branch"].get<int>() + 1);
+            // %19.10E keeps 11 significant digits.
+            const double v = specials[i]["parameter"]["value"];
+            CHECK(std::abs(labels[i].parameter - v) <= 1e-10 * std::max(1.0, std::abs(v)));
+        }
+        ++runs;
+    }
+    CHECK(runs == 26);
+}

@@ -1,0 +1,137 @@
+#include "f15/reports/figures.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace f15::reports {
+namespace fs = std::filesystem;
+
+namespace {
+
+void write_text(const fs::path& p, const std::string& s) {
+    std::ofstream out(p);
+    out << s;
+    if (!out) throw std::runtime_error(p.string() + ": cannot write");
+}
+
+// Runs gnuplot on a script; the SVG appears under a temporary name and is renamed when complete.
+void run_gnuplot(const fs::path& script, const fs::path& svg_tmp, const fs::path& svg) {
+    // Run in the figure's folder: the script names its data by file name only, so the kept
+    // scripts still work after the report folder is moved.
+    const std::string cmd = "cd '" + script.parent_path().string() + "' && gnuplot '" + script.filename().string() + "' > '" +
+                            script.filename().string() + ".log' 2>&1";
+    const int rc = std::system(cmd.c_str());
+    if (rc != 0 || !fs::exists(svg_tmp)) {
+        std::error_code ec;
+        fs::remove(svg_tmp, ec);
+        throw std::runtime_error("gnuplot failed on " + script.string() + " (see " + script.string() +
+                                 ".log; is gnuplot installed? tools/install-deps.sh installs gnuplot-nox)");
+    }
+    fs::rename(svg_tmp, svg);
+}
+
+const char* kStyle =
+    "set terminal svg size 900,540 dynamic enhanced font 'Helvetica,13' background rgb 'white'\n"
+    "set grid lc rgb '#dddddd'\nset border lc rgb '#444444'\nset key outside right top box lc rgb '#bbbbbb'\n";
+
+std::string fmt(double x) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.10g", x);
+    return buf;
+}
+
+}  // namespace
+
+void bifurcation_figure(const aircraft::RunResult& r, const std::vector<Overlay>& overlays, const fs::path& svg) {
+    const fs::path dir = svg.parent_path();
+    const std::string stem = svg.stem().string();
+    // Stable and unstable stretches, each a polyline; a blank line breaks it. The point where
+    // stability changes ends one stretch and starts the next, so the curve is continuous.
+    std::ostringstream stable, unstable;
+    for (const auto& b : r.branches) {
+        const auto& pts = b.branch.points;
+        for (std::size_t i = 0; i < pts.size(); ++i) {
+            const bool s = pts[i].stability.unstable == 0;
+            const std::string line = fmt(pts[i].lambda) + " " + fmt(pts[i].u[0]) + "\n";
+            (s ? stable : unstable) << line;
+            if (i + 1 < pts.size() && (pts[i + 1].stability.unstable == 0) != s) {
+                (s ? unstable : stable) << line;  // start the other stretch here
+                (s ? stable : unstable) << fmt(pts[i + 1].lambda) << " " << fmt(pts[i + 1].u[0]) << "\n\n";
+            }
+        }
+        stable << "\n\n";
+        unstable << "\n\n";
+    }
+    std::map<std::string, std::ostringstream> marks;
+    for (const auto& b : r.branches)
+        for (const auto& sp : b.branch.special)
+            if (sp.type != engine::PointType::EP) marks[engine::to_string(sp.type)] << fmt(sp.lambda) << " " << fmt(sp.u[0]) << "\n";
+    write_text(dir / (stem + ".stable.dat"), stable.str() + "0 -1000\n");
+    write_text(dir / (stem + ".unstable.dat"), unstable.str() + "0 -1000\n");
+    std::ostringstream gp;
+    const fs::path tmp = dir / ("." + stem + ".svg.tmp");
+    gp << kStyle << "set output '" << tmp.filename().string() << "'\n";
+    gp << "set title \"" << r.spec.name << " (" << r.spec.variant.name << ")\" noenhanced\n";
+    gp << "set xlabel '" << model::kParamNames[r.spec.parameter] << "' noenhanced\nset ylabel 'alpha (deg)'\n";
+    gp << "set yrange [*:*]\n";
+    int oi = 0;
+    for (const auto& o : overlays) {
+        ++oi;
+        if (o.axis == "parameter") {
+            gp << "set object " << oi << " rect from " << fmt(o.value - o.tolerance) << ", graph 0 to "
+               << fmt(o.value + o.tolerance) << ", graph 1 fc rgb '#f3d27a' fs transparent solid 0.35 noborder behind\n";
+            gp << "set label " << oi << " \"" << o.label << "\" at " << fmt(o.value) << ", graph 0.97 center font ',10' noenhanced\n";
+        } else {
+            gp << "set object " << oi << " rect from graph 0, first " << fmt(o.value - o.tolerance) << " to graph 1, first "
+               << fmt(o.value + o.tolerance) << " fc rgb '#f3d27a' fs transparent solid 0.35 noborder behind\n";
+            gp << "set label " << oi << " \"" << o.label << "\" at graph 0.02, first " << fmt(o.value) << " left font ',10' noenhanced\n";
+        }
+    }
+    gp << "set yrange [-25:95]\n";
+    gp << "plot '" << stem << ".stable.dat' with lines lw 2.2 lc rgb '#1f4e9c' title 'stable', \\\n"
+       << "     '" << stem << ".unstable.dat' with lines lw 1.4 dt (8,5) lc rgb '#c0392b' title 'unstable'";
+    const std::map<std::string, std::string> style = {{"HB", "pt 5 ps 1.1 lc rgb '#000000'"}, {"LP", "pt 9 ps 1.3 lc rgb '#2e7d32'"},
+                                                      {"BP", "pt 7 ps 1.1 lc rgb '#6a1b9a'"}, {"NS-fit", "pt 2 ps 1.3 lc rgb '#ef6c00'"}};
+    for (const auto& [type, data] : marks) {
+        const fs::path f = dir / (stem + "." + type + ".dat");
+        write_text(f, data.str());
+        gp << ", \\\n     '" << f.filename().string() << "' with points " << style.at(type) << " title '" << type << "'";
+    }
+    if (!overlays.empty()) gp << ", \\\n     NaN with boxes fc rgb '#f3d27a' fs solid 0.5 title 'thesis +/- tol'";
+    gp << "\n";
+    const fs::path script = dir / (stem + ".gp");
+    write_text(script, gp.str());
+    run_gnuplot(script, tmp, svg);
+}
+
+void history_figure(const aircraft::SimulationResult& r, const fs::path& svg) {
+    const fs::path dir = svg.parent_path();
+    const std::string stem = svg.stem().string();
+    std::ostringstream data;
+    for (std::size_t i = 0; i < r.t.size(); ++i)
+        data << fmt(r.t[i]) << " " << fmt(r.x[i][model::kAlphaDeg]) << " " << fmt(r.x[i][model::kYawRate]) << "\n";
+    write_text(dir / (stem + ".dat"), data.str());
+    const fs::path tmp = dir / ("." + stem + ".svg.tmp");
+    std::ostringstream gp;
+    gp << kStyle << "set lmargin 10\nset rmargin 16\nset output '" << tmp.filename().string() << "'\nset multiplot layout 2,1 title \"" << r.spec.name << "\" noenhanced\n";
+    int li = 0;
+    for (const auto& e : r.events) {
+        if (e.type == "control" || e.type == "end") continue;
+        ++li;
+        gp << "set arrow " << li << " from " << fmt(e.t) << ", graph 0 to " << fmt(e.t) << ", graph 1 nohead dt 3 lc rgb '#ef6c00'\n";
+        gp << "set label " << li << " \"" << e.type << " " << fmt(std::round(e.t * 100) / 100) << " s\" at " << fmt(e.t)
+           << ", graph 0.92 left offset 0.3,0 font ',9' noenhanced\n";
+    }
+    gp << "set ylabel 'alpha (deg)'\nset xlabel ''\nplot '" << stem << ".dat"
+       << "' using 1:2 with lines lw 2 lc rgb '#1f4e9c' title 'alpha'\n";
+    gp << "set ylabel 'r (rad/s)'\nset xlabel 't (s)'\nplot '" << stem << ".dat"
+       << "' using 1:3 with lines lw 2 lc rgb '#2e7d32' title 'r'\nunset multiplot\n";
+    const fs::path script = dir / (stem + ".gp");
+    write_text(script, gp.str());
+    run_gnuplot(script, tmp, svg);
+}
+
+}  // namespace f15::reports

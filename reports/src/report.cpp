@@ -1,0 +1,233 @@
+#include "f15/reports/report.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <sstream>
+#include <unistd.h>
+
+#include "f15/aircraft/run_output.hpp"
+#include "f15/golden/scorecard.hpp"
+#include "f15/golden/thesis_runs.hpp"
+#include "f15/reports/auto_format.hpp"
+#include "f15/reports/figures.hpp"
+
+namespace f15::reports {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+std::string esc(const std::string& s) {
+    std::string o;
+    for (char c : s) {
+        switch (c) {
+            case '&': o += "&amp;"; break;
+            case '<': o += "&lt;"; break;
+            case '>': o += "&gt;"; break;
+            case '"': o += "&quot;"; break;
+            default: o += c;
+        }
+    }
+    return o;
+}
+std::string num(double x) {
+    if (!std::isfinite(x)) return "&mdash;";
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6g", x);
+    return buf;
+}
+std::vector<std::string> names_in(const fs::path& dir) {
+    std::vector<std::string> n;
+    for (const auto& e : fs::directory_iterator(dir))
+        if (e.path().extension() == ".json") n.push_back(e.path().stem().string());
+    std::sort(n.begin(), n.end());
+    return n;
+}
+std::string command_output(const std::string& cmd) {
+    std::string out;
+    if (FILE* p = popen(cmd.c_str(), "r")) {
+        char buf[256];
+        while (fgets(buf, sizeof buf, p)) out += buf;
+        pclose(p);
+    }
+    while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
+    return out.empty() ? "unknown" : out;
+}
+std::string status_class(const std::string& s) {
+    return s == "reproduced" ? "ok" : s == "reproduced-within-tolerance" ? "tol" : s == "discrepant" ? "bad" : "pend";
+}
+
+const char* kCss = R"(body{font-family:Helvetica,Arial,sans-serif;margin:2em auto;max-width:1100px;color:#222}
+h1{font-size:1.6em}h2{border-bottom:2px solid #1f4e9c;padding-bottom:.2em;margin-top:2em}
+table{border-collapse:collapse;width:100%;font-size:.9em}td,th{border:1px solid #ccc;padding:.3em .5em;vertical-align:top}
+th{background:#eef2f8;text-align:left}.ok{background:#dff0d8}.tol{background:#fcf3cf}.bad{background:#f8d7da}.pend{background:#eeeeee}
+.num{text-align:right;font-family:monospace}figure{margin:1em 0}figure img{max-width:100%;border:1px solid #ddd}
+.small{font-size:.85em;color:#555}.badge{display:inline-block;padding:.2em .6em;margin-right:.4em;border-radius:.3em})";
+
+}  // namespace
+
+ReportSummary write_report(const fs::path& out, std::ostream& progress) {
+    const auto t_all = Clock::now();
+    ReportSummary summary;
+    const fs::path root = golden::repository_root();
+    const fs::path tmp = out.parent_path() / (out.filename().string() + ".tmp-" + std::to_string(::getpid()));
+    std::error_code ec;
+    fs::remove_all(tmp, ec);
+    fs::create_directories(tmp / "figures");
+    std::map<std::string, double> part_seconds;
+
+    try {
+        const json claims = golden::load_claims();
+        // Thesis values to overlay, per run.
+        std::map<std::string, std::vector<Overlay>> overlays;
+        for (const auto& c : claims.at("claims"))
+            for (const auto& k : c.at("checks"))
+                if (k.contains("overlay"))
+                    overlays[k["overlay"].at("run")].push_back({c.at("id").get<std::string>() + " thesis",
+                                                                k["overlay"].at("axis"), k.at("thesis"), k.at("tolerance")});
+
+        // Equilibrium runs: outputs, AUTO files, diagrams.
+        auto t0 = Clock::now();
+        const auto runs = names_in(root / "checks/f15/runs");
+        std::map<std::string, const aircraft::RunResult*> run_results;
+        for (std::size_t i = 0; i < runs.size(); ++i) {
+            progress << "[report] run " << i + 1 << "/" << runs.size() << ": " << runs[i] << "\n" << std::flush;
+            const auto& r = golden::thesis_run(runs[i]);
+            run_results[runs[i]] = &r;
+            aircraft::write_run_outputs(r, tmp / "runs" / runs[i]);
+            write_auto_files(r, tmp / "runs" / runs[i]);
+            bifurcation_figure(r, overlays[runs[i]], tmp / "figures" / (runs[i] + ".svg"));
+        }
+        part_seconds["equilibrium runs and diagrams"] = since(t0);
+
+        // Simulations: outputs and time histories.
+        t0 = Clock::now();
+        const auto sims = names_in(root / "checks/f15/simulations");
+        std::map<std::string, const aircraft::SimulationResult*> sim_results;
+        for (std::size_t i = 0; i < sims.size(); ++i) {
+            progress << "[report] simulation " << i + 1 << "/" << sims.size() << ": " << sims[i] << "\n" << std::flush;
+            const auto& r = golden::thesis_simulation(sims[i]);
+            sim_results[sims[i]] = &r;
+            aircraft::write_simulation_outputs(r, tmp / "simulations" / sims[i]);
+            history_figure(r, tmp / "figures" / (sims[i] + ".svg"));
+        }
+        part_seconds["simulations and time histories"] = since(t0);
+
+        // The scorecard.
+        t0 = Clock::now();
+        progress << "[report] scorecard\n" << std::flush;
+        const auto results = golden::evaluate_claims(claims);
+        part_seconds["scorecard"] = since(t0);
+        for (const auto& c : results) {
+            ++summary.claims;
+            if (c.status == "reproduced") ++summary.reproduced;
+            else if (c.status == "reproduced-within-tolerance") ++summary.within_tolerance;
+            else if (c.status == "discrepant") ++summary.discrepant;
+            else ++summary.pending;
+        }
+
+        // The page.
+        std::ostringstream h;
+        h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>F-15B model validation report</title><style>"
+          << kCss << "</style></head><body>\n";
+        h << "<h1>F-15B high-alpha model (McDonnell 1990): validation report</h1>\n";
+        h << "<p>Every result the thesis states (chapter V), measured on this build's model. <span class=\"badge ok\">"
+          << summary.reproduced << " reproduced</span><span class=\"badge tol\">" << summary.within_tolerance
+          << " within tolerance</span><span class=\"badge bad\">" << summary.discrepant << " discrepant</span><span class=\"badge pend\">"
+          << summary.pending << " pending</span> of " << summary.claims << " claims.</p>\n";
+        h << "<p class=\"small\">Contents: <a href=\"#scorecard\">golden scorecard</a> &middot; <a href=\"#diagrams\">bifurcation diagrams</a> &middot; "
+             "<a href=\"#histories\">time histories</a> &middot; <a href=\"#metadata\">run metadata</a></p>\n";
+
+        h << "<h2 id=\"scorecard\">Golden scorecard</h2>\n<p class=\"small\">Thesis values with the precision the thesis gives and the "
+             "tolerance used (and why); a discrepant check carries the measured value and the cause found. Source: "
+             "golden/thesis_claims.json.</p>\n<table><tr><th>claim</th><th>check</th><th>thesis</th><th>computed</th><th>tolerance</th>"
+             "<th>status</th><th>figure</th></tr>\n";
+        for (const auto& c : results) {
+            const std::string fig = c.runs.empty() ? "" : "<a href=\"#fig-" + c.runs.front() + "\">" + esc(c.runs.front()) + "</a>";
+            if (c.checks.empty()) {
+                h << "<tr class=\"pend\"><td><b>" << c.id << "</b></td><td>" << esc(c.statement) << "<br><span class=\"small\">pending: "
+                  << esc(c.pending) << "</span></td><td></td><td></td><td></td><td>pending</td><td></td></tr>\n";
+                continue;
+            }
+            for (std::size_t i = 0; i < c.checks.size(); ++i) {
+                const auto& k = c.checks[i];
+                h << "<tr class=\"" << status_class(k.status) << "\">";
+                if (i == 0)
+                    h << "<td rowspan=\"" << c.checks.size() << "\" title=\"" << esc(c.statement) << "\"><b>" << c.id << "</b><br><span class=\"small\">"
+                      << esc(c.where) << "</span></td>";
+                h << "<td>" << esc(k.quantity) << (k.cause.empty() ? "" : "<br><span class=\"small\">cause: " + esc(k.cause) + "</span>")
+                  << "</td><td class=\"num\">" << num(k.thesis) << "</td><td class=\"num\">" << num(k.measured) << "</td><td class=\"num\" title=\""
+                  << esc(k.tolerance_reason) << "\">" << num(k.tolerance) << "</td><td>" << k.status << "</td><td>" << fig << "</td></tr>\n";
+            }
+        }
+        h << "</table>\n";
+
+        h << "<h2 id=\"diagrams\">Bifurcation diagrams</h2>\n<p class=\"small\">Alpha against the swept parameter: stable "
+             "equilibria solid, unstable dashed; HB Hopf, LP fold, BP branch point, NS-fit a change of stability at a curve-fit "
+             "breakpoint; shaded bands are thesis values with their tolerance. Each run's branch.json, special_points.json, "
+             "branch.csv and AUTO-07p files (b., s., d.) are in runs/NAME/.</p>\n";
+        for (const auto& name : runs) {
+            const auto& r = *run_results[name];
+            h << "<figure id=\"fig-" << name << "\"><img src=\"figures/" << name << ".svg\" alt=\"" << name << "\"><figcaption><b>" << name
+              << "</b>: " << esc(r.spec.description) << " <a href=\"runs/" << name << "/special_points.json\">special points</a>, <a href=\"runs/"
+              << name << "/b." << name << "\">b." << name << "</a></figcaption></figure>\n<table><tr><th>type</th><th>"
+              << model::kParamNames[r.spec.parameter] << "</th><th>alpha</th><th>unstable before/after</th><th>frequency</th><th>l1</th><th>note</th></tr>\n";
+            for (const auto& b : r.branches)
+                for (const auto& sp : b.branch.special) {
+                    if (sp.type == engine::PointType::EP) continue;
+                    h << "<tr><td>" << engine::to_string(sp.type) << "</td><td class=\"num\">" << num(sp.lambda) << "</td><td class=\"num\">"
+                      << num(sp.u[0]) << "</td><td class=\"num\">" << sp.unstable_before << " / " << sp.unstable_after << "</td><td class=\"num\">"
+                      << (sp.type == engine::PointType::HB ? num(sp.frequency) : "") << "</td><td class=\"num\">"
+                      << (sp.type == engine::PointType::HB ? num(sp.lyapunov1) : "") << "</td><td>" << esc(sp.note) << "</td></tr>\n";
+                }
+            h << "</table>\n";
+        }
+
+        h << "<h2 id=\"histories\">Time histories</h2>\n<p class=\"small\">From the stable spin at elevator -19.14 deg; event times marked "
+             "(recovery: alpha below 30 deg and |r| below 0.5 rad/s held for 2 s).</p>\n";
+        for (const auto& name : sims) {
+            const auto& r = *sim_results[name];
+            h << "<figure id=\"fig-" << name << "\"><img src=\"figures/" << name << ".svg\" alt=\"" << name << "\"><figcaption><b>" << name
+              << "</b>: " << esc(r.spec.description) << " <a href=\"simulations/" << name << "/events.json\">events</a>, <a href=\"simulations/"
+              << name << "/history.csv\">history</a>. Events:";
+            for (const auto& e : r.events)
+                if (e.type != "control" && e.type != "end") h << " " << e.type << " at " << num(e.t) << " s;";
+            h << "</figcaption></figure>\n";
+        }
+
+        part_seconds["report page"] = 0.0;
+        h << "<h2 id=\"metadata\">Run metadata</h2>\n<table>\n";
+        const std::time_t now = std::time(nullptr);
+        char date[64];
+        std::strftime(date, sizeof date, "%Y-%m-%d %H:%M:%S UTC", std::gmtime(&now));
+        h << "<tr><th>commit</th><td>" << esc(command_output("git -C '" + root.string() + "' rev-parse HEAD 2>/dev/null")) << "</td></tr>\n";
+        h << "<tr><th>compiler</th><td>" << esc(__VERSION__) << "</td></tr>\n<tr><th>flags</th><td>" << esc(F15_CXX_FLAGS) << "</td></tr>\n";
+        h << "<tr><th>date</th><td>" << date << "</td></tr>\n";
+        for (const auto& [part, s] : part_seconds)
+            if (part != "report page") h << "<tr><th>wall time: " << esc(part) << "</th><td>" << num(s) << " s</td></tr>\n";
+        summary.seconds = since(t_all);
+        h << "<tr><th>wall time: whole report</th><td>" << num(summary.seconds) << " s</td></tr>\n</table>\n</body></html>\n";
+        std::ofstream(tmp / "index.html") << h.str();
+        if (!fs::exists(tmp / "index.html")) throw std::runtime_error((tmp / "index.html").string() + ": cannot write");
+    } catch (...) {
+        fs::remove_all(tmp, ec);
+        throw;
+    }
+    // Replace the old report whole.
+    const fs::path old = out.parent_path() / (out.filename().string() + ".old-" + std::to_string(::getpid()));
+    if (fs::exists(out)) fs::rename(out, old);
+    fs::rename(tmp, out);
+    fs::remove_all(old, ec);
+    return summary;
+}
+
+}  // namespace f15::reports
