@@ -143,6 +143,7 @@ std::string evaluate_one(const json& obj, const std::string& where) {
                                                                      : reference::PitchDampingFit::mcdonnell_new;
         opt.thrust = variant.thrust == model::ThrustInput::total_thrust ? reference::ThrustInput::total_thrust
                                                                         : reference::ThrustInput::per_engine;
+        opt.cndr_corrected = variant.cndr_corrected;
         std::array<long double, 8> U, PAR;
         for (int i = 0; i < 8; ++i) {
             U[i] = u[i];

@@ -116,7 +116,7 @@ TEST_CASE("eval rejects bad input with the field and the allowed range", "[cli][
         {"{" + ok_params + "}", "input.state: missing"},
         {"{\"state\": [10, 0, 0, 0, 0, 0, 0, 0.3], \"params\": [0, 0, 0, 0, 0, 0, 0, 1e400]}", "not finite"},
         {"{\"form\": \"slow\", \"state\": [10, 0, 0, 0, 0, 0, 0, 0.3], " + ok_params + "}", "input.form: \"slow\" is not allowed; allowed: \"fast\", \"reference\""},
-        {"{\"variant\": \"f14\", \"state\": [10, 0, 0, 0, 0, 0, 0, 0.3], " + ok_params + "}", "variant: unknown name 'f14'; allowed: mcdonnell_1990, baumann_old_cmq, mcdonnell_1990_real_literals"},
+        {"{\"variant\": \"f14\", \"state\": [10, 0, 0, 0, 0, 0, 0, 0.3], " + ok_params + "}", "variant: unknown name 'f14'; allowed: mcdonnell_1990, baumann_old_cmq, cndr_corrected, mcdonnell_1990_real_literals"},
         {"{\"thrust_input\": \"half\", \"state\": [10, 0, 0, 0, 0, 0, 0, 0.3], " + ok_params + "}", "input.thrust_input"},
         {"{\"stat\": [10, 0, 0, 0, 0, 0, 0, 0.3], " + ok_params + "}", "input.stat: unknown field"},
         {"{\"overrides\": [{\"ambiguity\": \"A-99\", \"source\": \"seed\"}], \"state\": [10, 0, 0, 0, 0, 0, 0, 0.3], " + ok_params + "}", "input.overrides[0]: literal override: no numeric candidate"},

@@ -97,6 +97,11 @@ std::vector<Combination> combinations() {
             out.push_back(std::move(c));
         }
     }
+    // The Cn-delta-r correction (its factor on CNDRD is C1 in the elevator, so central
+    // differences apply everywhere).
+    Combination c{"cndr_corrected/per_engine", model::variant_by_name("cndr_corrected"), {}};
+    c.options.cndr_corrected = true;
+    out.push_back(std::move(c));
     return out;
 }
 

@@ -18,10 +18,11 @@ constexpr int kPoints = 100000;
 }  // namespace
 
 TEST_CASE("fast and reference right-hand sides agree at 100,000 random points", "[crosscheck][rhs]") {
-    const std::array<model::ModelVariant, 3> variants = [] {
-        std::array<model::ModelVariant, 3> v{model::variant_by_name("mcdonnell_1990"),
+    const std::array<model::ModelVariant, 4> variants = [] {
+        std::array<model::ModelVariant, 4> v{model::variant_by_name("mcdonnell_1990"),
                                              model::variant_by_name("baumann_old_cmq"),
-                                             model::variant_by_name("mcdonnell_1990")};
+                                             model::variant_by_name("mcdonnell_1990"),
+                                             model::variant_by_name("cndr_corrected")};
         v[2].thrust = model::ThrustInput::total_thrust;
         return v;
     }();

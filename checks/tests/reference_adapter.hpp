@@ -14,6 +14,7 @@ inline reference::Options reference_options(const model::ModelVariant& v) {
                                                          : reference::PitchDampingFit::mcdonnell_new;
     o.thrust = v.thrust == model::ThrustInput::total_thrust ? reference::ThrustInput::total_thrust
                                                             : reference::ThrustInput::per_engine;
+    o.cndr_corrected = v.cndr_corrected;
     return o;
 }
 

@@ -129,6 +129,16 @@ T bump(const BumpParams& b, const T& RAL, const T& RBETA) {
            bump_shape(RBETA, b.beta_start, b.beta_end, b.beta_peak);
 }
 
+// The Cn-delta-r correction factor of the cndr_corrected variant and its slope per deg of
+// elevator (the reference's CNDR_CORRECTION: 1 above -10 deg, 0.5 below -20, smoothstep between).
+void cndr_correction(double elevator_deg, double& f, double& df) {
+    if (elevator_deg >= -10.0) { f = 1.0; df = 0.0; return; }
+    if (elevator_deg <= -20.0) { f = 0.5; df = 0.0; return; }
+    const double x = (-10.0 - elevator_deg) / 10.0;
+    f = 1.0 - 0.5 * (3.0 * x * x - 2.0 * x * x * x);
+    df = -0.5 * (6.0 * x - 6.0 * x * x) * (-0.1);
+}
+
 // The CFX blend over 20-30 deg: CFX1*F1 + CFX2*F2 with F1 + F2 = 1 (spec section 7).
 template <class T>
 T cfx_blend(const T& RAL, const T& CFX1v, const T& CFX2v) {
@@ -174,6 +184,8 @@ Totals<T> aero_coeff(const ModelVariant& var, const double* c, const std::array<
     const T RARUD = abs(DRUDD) / DEGRAD;
     const T DAILA = abs(DDA);
     const T DELEDD = 0.30 * DDA;
+    double cndr_factor = 1.0, unused_slope;
+    if (var.cndr_corrected) cndr_correction(value(in[2]), cndr_factor, unused_slope);
 
     const T CFZ = family<gen::CFZ1, gen::CFZ1_d>(c, RAL, DELESR);
     const T CL = CFZ / CL_DIVISOR;
@@ -204,7 +216,7 @@ Totals<T> aero_coeff(const ModelVariant& var, const double* c, const std::array<
     const T CMNP = family<gen::CMNP, gen::CMNP_d>(c, RAL), CMNR = family<gen::CMNR, gen::CMNR_d>(c, RAL);
     const T CMN = family<gen::CMN1, gen::CMN1_d>(c, RAL, RABET, DELESR) * family<gen::EPA02S, gen::EPA02S_d>(c, BETA) +
                   family<gen::CNDAD, gen::CNDAD_d>(c, RAL, DAILA) * DDA +
-                  family<gen::CNDRD, gen::CNDRD_d>(c, RAL, RBETA, RARUD, DELESR) * (DRUDD * (DRFLX3 * EPA43)) +
+                  family<gen::CNDRD, gen::CNDRD_d>(c, RAL, RBETA, RARUD, DELESR) * (DRUDD * (DRFLX3 * EPA43 * cndr_factor)) +
                   family<gen::CNDTD, gen::CNDTD_d>(c, RAL, DELESR) * (DTFLX3 * DELEDD) + CMNP * PB + CMNR * RB +
                   DCNB * BETA + bump(var.cnrb, RAL, RBETA);
 
@@ -383,11 +395,13 @@ Totals<double> aero_coeff_gradient(const ModelVariant& var, const double* c, con
         const double nr = G::CMNR_d(c, RAL, d), nr_a = d[0] * r;
         double nb, nb_ral, nb_rbeta;
         bump_d(var.cnrb, RAL, RBETA, nb, nb_ral, nb_rbeta);
-        const double kr = DRFLX3 * EPA43, kt = DTFLX3 * 0.30;
+        double fc = 1.0, fc_e = 0.0;  // the cndr_corrected variant's factor on CNDRD and its slope
+        if (var.cndr_corrected) cndr_correction(in[2], fc, fc_e);
+        const double kr = DRFLX3 * EPA43 * fc, kt = DTFLX3 * 0.30;
         out.CNM = n1 * eS + nda * DDA + ndr * (DRUDD * kr) + ndt * (DTFLX3 * DELEDD) + np * PB + nr * RB + DCNB * BETA + nb;
         g(5, kA) = n1_a * eS + nda_a * DDA + ndr_a * DRUDD * kr + ndt_a * DTFLX3 * DELEDD + np_a * PB + nr_a * RB + nb_ral * r;
         g(5, kB) = n1_b * eS + n1 * eS_b + ndr_b * DRUDD * kr + DCNB + nb_rbeta * r;
-        g(5, kE) = n1_e * eS + ndr_e * DRUDD * kr + ndt_e * DTFLX3 * DELEDD;
+        g(5, kE) = n1_e * eS + ndr_e * DRUDD * kr + ndr * DRUDD * DRFLX3 * EPA43 * fc_e + ndt_e * DTFLX3 * DELEDD;
         g(5, kR) = (ndr_u * DRUDD + ndr) * kr;
         g(5, kL) = nda_l * DDA + nda + ndt * kt;
         rate.CMNP = np;

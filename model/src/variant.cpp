@@ -44,7 +44,7 @@ void ModelVariant::use_candidate(std::string_view ambiguity, std::string_view so
 }
 
 std::vector<std::string> variant_names() {
-    return {"mcdonnell_1990", "baumann_old_cmq", "mcdonnell_1990_real_literals"};
+    return {"mcdonnell_1990", "baumann_old_cmq", "cndr_corrected", "mcdonnell_1990_real_literals"};
 }
 
 void ModelVariant::round_literals_to_single() {
@@ -63,6 +63,11 @@ ModelVariant variant_by_name(std::string_view name) {
     if (name == "baumann_old_cmq") {
         v.name = "baumann_old_cmq";
         v.cmq = PitchDampingFit::baumann_old;
+        return v;
+    }
+    if (name == "cndr_corrected") {
+        v.name = "cndr_corrected";
+        v.cndr_corrected = true;
         return v;
     }
     if (name == "mcdonnell_1990_real_literals") {

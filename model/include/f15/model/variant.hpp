@@ -31,6 +31,9 @@ struct ModelVariant {
     std::string name = "mcdonnell_1990";
     PitchDampingFit cmq = PitchDampingFit::mcdonnell_new;
     ThrustInput thrust = ThrustInput::per_engine;
+    // The thesis's Cn-delta-r correction (f15::reference::CNDR_CORRECTION): CNDRD halved at
+    // large negative elevator.
+    bool cndr_corrected = false;
     // Every printed literal of the polynomial families (long double, from its decimal text), in
     // the order of generated::kSlotInfo.
     std::array<long double, generated::kSlotCount> literals = generated::kDefaultLiterals;
@@ -49,8 +52,9 @@ struct ModelVariant {
     void round_literals_to_single();
 };
 
-// The named variants: "mcdonnell_1990" (default), "baumann_old_cmq" and
-// "mcdonnell_1990_real_literals" (round_literals_to_single). Throws
+// The named variants: "mcdonnell_1990" (default), "baumann_old_cmq", "cndr_corrected" (the
+// thesis's Cn-delta-r correction) and "mcdonnell_1990_real_literals" (round_literals_to_single).
+// Throws
 // std::invalid_argument listing the known names for anything else.
 ModelVariant variant_by_name(std::string_view name);
 std::vector<std::string> variant_names();

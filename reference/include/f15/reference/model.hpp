@@ -21,7 +21,20 @@ enum class ThrustInput { per_engine, total_thrust };
 struct Options {
     PitchDampingFit cmq = PitchDampingFit::mcdonnell_new;
     ThrustInput thrust = ThrustInput::per_engine;
+    bool cndr_corrected = false;  // see CNDR_CORRECTION
 };
+
+// The thesis's Cn-delta-r issue (ch. V and recommendation 5): "the curve fit makes the rudder
+// deflections twice as effective at large negative values of elevator than aerodynamic data
+// indicates". The suite's correction (variant cndr_corrected): CNDRD times 1 for elevator at or
+// above -10 deg, 0.5 at or below -20 deg, and a smoothstep (C1) in between.
+template <class T>
+T CNDR_CORRECTION(const T& DELESD) {
+    if (DELESD >= LIT(-10.0)) return LIT(1.0);
+    if (DELESD <= LIT(-20.0)) return LIT(0.5);
+    const T x = (LIT(-10.0) - DELESD) / LIT(10.0);
+    return LIT(1.0) - LIT(0.5) * (LIT(3.0) * x * x - LIT(2.0) * x * x * x);
+}
 
 template <class T>
 struct Coefficients {
@@ -74,7 +87,8 @@ Coefficients<T> COEFF(const std::array<T, 8>& U, const std::array<T, 8>& PAR, co
     const T CMM_AERO = CMM1(RAL, DELESR) + CMMQ * QB;
     // Yawing moment.
     const T CMN = CMN1(RAL, RABET, DELESR) * EPA02S(BETA) + CNDAD(RAL, DAILA) * DDA +
-                  (CNDRD(RAL, RBETA, RARUD, DELESR) * DRUDD * DRFLX3<T>()) * EPA43<T>() +
+                  (CNDRD(RAL, RBETA, RARUD, DELESR) * (opt.cndr_corrected ? CNDR_CORRECTION(DELESD) : LIT(1.0)) * DRUDD *
+                   DRFLX3<T>()) * EPA43<T>() +
                   (CNDTD(RAL, DELESR) * DTFLX3<T>()) * DELEDD + CMNP(RAL) * PB + CMNR(RAL) * RB +
                   DCNB<T>() * BETA + CNRB(RAL, RBETA);
 
