@@ -46,3 +46,7 @@ f15_add_checks(f15_simulation_tests simulation simulation_consistency.cpp)
 # The validation report: complete, well-formed, AUTO files consistent with the JSON.
 set(F15_CHECK_LIBS f15_reports)
 f15_add_checks(f15_report_tests report report_checks.cpp)
+
+# Drift against the pinned baselines (golden/baselines.json, written by f15check bless).
+set(F15_CHECK_LIBS f15_golden)
+f15_add_checks(f15_drift_tests drift drift_checks.cpp)

@@ -49,6 +49,7 @@ SpecialPoint hopf(const std::string& run, double alpha_lo, double alpha_hi) {
         SpecialPoint none{};
         none.lambda = kNaN;
         none.lyapunov1 = kNaN;
+        none.u = engine::Vector::Constant(8, kNaN);
         return none;
     }
     return h.front();
@@ -98,10 +99,10 @@ double component_at(const std::string& run, double lambda, int k) {
     const auto& r = thesis_run(run);
     const int start_branches = r.spec.direction == aircraft::Direction::both ? 2 : 1;
     const engine::BranchPoint* best = nullptr;
-    for (int b = 0; b < start_branches; ++b)
+    for (int b = 0; b < start_branches && b < static_cast<int>(r.branches.size()); ++b)
         for (const auto& p : r.branches[b].branch.points)
             if (!best || std::abs(p.lambda - lambda) < std::abs(best->lambda - lambda)) best = &p;
-    return best->u[k];
+    return best ? best->u[k] : kNaN;
 }
 
 bool all_stable_no_fold(const std::string& run) {

@@ -49,7 +49,7 @@ int rank(const std::string& status) {
 }
 }  // namespace
 
-std::vector<ClaimResult> evaluate_claims(const json& claims) {
+std::vector<ClaimResult> evaluate_claims(const json& claims, bool tolerate_failures) {
     const auto& measures = claim_measurements();
     std::vector<ClaimResult> out;
     for (const auto& c : claims.at("claims")) {
@@ -73,11 +73,22 @@ std::vector<ClaimResult> evaluate_claims(const json& claims) {
             if (k.contains("measured") && k["measured"].is_number()) r.recorded = k["measured"];
             const auto it = measures.find(r.measure);
             if (it == measures.end()) throw std::runtime_error("golden/thesis_claims.json: " + cr.id + ": no measurement named '" + r.measure + "'");
-            r.measured = it->second();
-            if (k.value("tolerance_from", "") == "real_literals") {
+            try {
+                r.measured = it->second();
+            } catch (const std::exception& e) {
+                if (!tolerate_failures) throw;
+                r.measured = std::numeric_limits<double>::quiet_NaN();
+                r.cause = std::string("the run failed: ") + e.what();
+            }
+            if (k.value("tolerance_from", "") == "real_literals" && std::isfinite(r.measured)) {
                 const auto lit = measures.find(r.measure + "@real_literals");
                 if (lit == measures.end()) throw std::runtime_error("golden/thesis_claims.json: " + cr.id + ": no measurement '" + r.measure + "@real_literals'");
-                r.tolerance += std::abs(r.measured - lit->second());
+                try {
+                    r.tolerance += std::abs(r.measured - lit->second());
+                } catch (const std::exception& e) {
+                    if (!tolerate_failures) throw;
+                    r.cause = std::string("the REAL-literal run failed: ") + e.what();
+                }
             }
             const double dev = std::abs(r.measured - r.thesis);
             r.status = !std::isfinite(r.measured) || !(dev <= r.tolerance) ? "discrepant"

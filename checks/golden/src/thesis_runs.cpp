@@ -11,26 +11,56 @@ std::string& root() {
     static std::string r = F15_SOURCE_DIR;
     return r;
 }
+
+std::map<std::string, aircraft::RunResult>& run_cache() {
+    static std::map<std::string, aircraft::RunResult> cache;
+    return cache;
+}
+std::map<std::string, aircraft::SimulationResult>& simulation_cache() {
+    static std::map<std::string, aircraft::SimulationResult> cache;
+    return cache;
+}
+struct Edit {
+    ModelEdit apply;
+    std::string label;
+};
+Edit& edit() {
+    static Edit e;
+    return e;
+}
 }  // namespace
 
-void set_repository_root(const std::string& path) { root() = path; }
+void set_repository_root(const std::string& path) {
+    root() = path;
+    run_cache().clear();
+    simulation_cache().clear();
+}
 const std::string& repository_root() { return root(); }
 
+void set_model_edit(ModelEdit apply, std::string label) {
+    edit() = {std::move(apply), std::move(label)};
+    run_cache().clear();
+    simulation_cache().clear();
+}
+const std::string& model_edit_label() { return edit().label; }
+
 const aircraft::RunResult& thesis_run(const std::string& name) {
-    static std::map<std::string, aircraft::RunResult> cache;
+    auto& cache = run_cache();
     auto it = cache.find(name);
     if (it == cache.end()) {
-        const auto spec = aircraft::read_run_file(repository_root() + "/checks/f15/runs/" + name + ".json");
+        auto spec = aircraft::read_run_file(repository_root() + "/checks/f15/runs/" + name + ".json");
+        if (edit().apply) edit().apply(spec.variant);
         it = cache.emplace(name, aircraft::run_equilibrium(spec)).first;
     }
     return it->second;
 }
 
 const aircraft::SimulationResult& thesis_simulation(const std::string& name) {
-    static std::map<std::string, aircraft::SimulationResult> cache;
+    auto& cache = simulation_cache();
     auto it = cache.find(name);
     if (it == cache.end()) {
-        const auto spec = aircraft::read_simulation_file(repository_root() + "/checks/f15/simulations/" + name + ".json");
+        auto spec = aircraft::read_simulation_file(repository_root() + "/checks/f15/simulations/" + name + ".json");
+        if (edit().apply) edit().apply(spec.variant);
         it = cache.emplace(name, aircraft::simulate(spec)).first;
     }
     return it->second;

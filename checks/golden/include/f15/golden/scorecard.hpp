@@ -27,7 +27,9 @@ struct ClaimResult {
 // and the field when it is malformed.
 nlohmann::json load_claims();
 
-// Measures every check (runs the thesis's run files and simulations on first use).
-std::vector<ClaimResult> evaluate_claims(const nlohmann::json& claims);
+// Measures every check (runs the thesis's run files and simulations on first use). A run that
+// fails (a start that does not converge) throws, unless tolerate_failures: then the checks that
+// need it measure NaN and carry the error as their cause (for sensitivity studies).
+std::vector<ClaimResult> evaluate_claims(const nlohmann::json& claims, bool tolerate_failures = false);
 
 }  // namespace f15::golden

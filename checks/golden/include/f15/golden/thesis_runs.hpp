@@ -14,6 +14,13 @@ namespace f15::golden {
 void set_repository_root(const std::string& path);
 const std::string& repository_root();
 
+// A model edit applied to every run's and simulation's variant from now on (a drift study:
+// e.g. the cndr_corrected correction, or a literal's rejected candidate); clears the caches.
+// An empty edit restores the runs as written.
+using ModelEdit = std::function<void(model::ModelVariant&)>;
+void set_model_edit(ModelEdit apply, std::string label);
+const std::string& model_edit_label();
+
 // The result of checks/f15/runs/NAME.json (computed on first use, then cached).
 const aircraft::RunResult& thesis_run(const std::string& name);
 

@@ -1,0 +1,40 @@
+#pragma once
+// Pinned baselines of the suite's own computed results (golden/baselines.json): every special
+// point of every thesis run (type, parameter, state, eigenvalues, Hopf frequency and Lyapunov
+// coefficient) and every event of every simulation. Written only by `f15check bless` from a
+// computed run; `f15check drift` recomputes and says what moved, by how much, and which claims
+// each moved quantity touches.
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace f15::golden {
+
+// The baselines of the current model (with the current model edit, if any).
+nlohmann::json compute_baselines();
+nlohmann::json load_baselines();  // golden/baselines.json; throws naming the file and field
+void write_baselines(const nlohmann::json& b);  // atomically
+
+struct DriftItem {
+    std::string what;          // e.g. "spin_elevator: HB 1 (branch 1): parameter"
+    double old_value = 0.0, new_value = 0.0, tolerance = 0.0;
+    std::vector<std::string> claims;  // the claims whose runs this quantity belongs to
+    std::string note;          // for structural changes (points appearing or vanishing)
+};
+
+// Tolerances of the comparison, from the numerics' own precision (see baselines.cpp).
+std::vector<DriftItem> compare_baselines(const nlohmann::json& old_b, const nlohmann::json& new_b,
+                                         const nlohmann::json& claims);
+
+// One row of the transcription-sensitivity table: a rejected candidate of an ambiguous literal
+// put in, and what it does to the claims' checks.
+struct SensitivityRow {
+    std::string ambiguity, source, text;
+    int checks_moved = 0;                       // checks whose measured value changed beyond 1e-6 relative
+    double largest_move_over_tolerance = 0.0;   // max |change| / tolerance over the checks
+    std::string largest_move_check;
+    std::vector<std::string> status_changes;    // "E4.stable_spin_upper: discrepant -> reproduced"
+};
+std::vector<SensitivityRow> transcription_sensitivity();
+
+}  // namespace f15::golden

@@ -1,0 +1,127 @@
+// `f15check bless` rewrites the pinned baselines from a fresh run and prints what moved;
+// `f15check drift` recomputes (optionally with a model edit: a variant's change applied to every
+// run, or a literal's rejected candidate) and prints every quantity that moved beyond its
+// tolerance, old and new, and the claims it touches; `--sensitivity` tabulates the effect of
+// every rejected candidate of the spec's ambiguity table on the claims.
+#include <cstdio>
+#include <iostream>
+
+#include "commands.hpp"
+#include "f15/golden/baselines.hpp"
+#include "f15/golden/scorecard.hpp"
+#include "f15/golden/thesis_runs.hpp"
+
+namespace f15::cli {
+namespace {
+
+void print_drift(const std::vector<golden::DriftItem>& items, std::ostream& out) {
+    for (const auto& d : items) {
+        std::string claims;
+        for (const auto& c : d.claims) claims += (claims.empty() ? "" : ",") + c;
+        char buf[160];
+        if (d.note.empty()) {
+            std::snprintf(buf, sizeof buf, "%.10g -> %.10g (change %.3g, tolerance %.1g)", d.old_value, d.new_value,
+                          d.new_value - d.old_value, d.tolerance);
+            out << "  moved  " << d.what << ": " << buf;
+        } else {
+            out << "  CHANGED " << d.what << ": " << d.note;
+        }
+        out << (claims.empty() ? "" : "  [claims " + claims + "]") << "\n";
+    }
+}
+
+// A named variant's change, applied on top of each run's own variant.
+golden::ModelEdit edit_for_variant(const std::string& name) {
+    const model::ModelVariant target = model::variant_by_name(name);  // validates the name
+    return [target](model::ModelVariant& v) {
+        v.name = target.name;
+        if (target.cmq == model::PitchDampingFit::baumann_old) v.cmq = target.cmq;
+        if (target.cndr_corrected) v.cndr_corrected = true;
+        if (target.name == "mcdonnell_1990_real_literals") v.round_literals_to_single();
+    };
+}
+
+}  // namespace
+
+int run_bless(const std::string& repository, std::ostream& out, std::ostream& err) {
+    try {
+        if (!repository.empty()) golden::set_repository_root(repository);
+        const auto fresh = golden::compute_baselines();
+        try {
+            const auto old = golden::load_baselines();
+            const auto items = golden::compare_baselines(old, fresh, golden::load_claims());
+            out << "f15check bless: " << items.size() << " quantities moved against the previous baselines\n";
+            print_drift(items, out);
+        } catch (const std::runtime_error& e) {
+            out << "f15check bless: no previous baselines (" << e.what() << ")\n";
+        }
+        golden::write_baselines(fresh);
+        out << "f15check bless: wrote " << golden::repository_root() << "/golden/baselines.json (" << fresh["equilibria"].size()
+            << " runs, " << fresh["simulations"].size() << " simulations); review it as a diff before committing\n";
+    } catch (const std::exception& e) {
+        err << "f15check bless: " << e.what() << " (the old baselines are untouched)\n";
+        return 2;
+    }
+    return 0;
+}
+
+int run_drift(const std::string& repository, const std::string& variant, const std::string& candidate, bool sensitivity,
+              std::ostream& out, std::ostream& err) {
+    try {
+        if (!repository.empty()) golden::set_repository_root(repository);
+        if (sensitivity) {
+            out << "transcription sensitivity: each rejected candidate of the spec's ambiguity table put in alone\n";
+            out << "ambiguity source  literal(s)                      checks_moved  largest_move/tolerance  (check)  status changes\n";
+            for (const auto& r : golden::transcription_sensitivity()) {
+                char buf[200];
+                std::snprintf(buf, sizeof buf, "%-9s %-7s %-32s %12d %22.3g  ", r.ambiguity.c_str(), r.source.c_str(), r.text.c_str(),
+                              r.checks_moved, r.largest_move_over_tolerance);
+                out << buf << r.largest_move_check;
+                for (const auto& s : r.status_changes) out << "; " << s;
+                out << "\n";
+            }
+            return 0;
+        }
+        const auto baseline = golden::load_baselines();
+        const auto claims = golden::load_claims();
+        std::vector<golden::ClaimResult> before;
+        if (!variant.empty() || !candidate.empty()) before = golden::evaluate_claims(claims);
+        if (!variant.empty()) {
+            golden::set_model_edit(edit_for_variant(variant), "variant " + variant);
+        } else if (!candidate.empty()) {
+            const auto colon = candidate.find(':');
+            if (colon == std::string::npos) throw std::invalid_argument("--candidate: write AMBIGUITY:SOURCE, e.g. A-27:seed");
+            const std::string amb = candidate.substr(0, colon), src = candidate.substr(colon + 1);
+            model::ModelVariant probe;
+            probe.use_candidate(amb, src);  // validates
+            golden::set_model_edit([amb, src](model::ModelVariant& v) { v.use_candidate(amb, src); }, "candidate " + candidate);
+        }
+        const auto fresh = golden::compute_baselines();
+        const auto items = golden::compare_baselines(baseline, fresh, claims);
+        out << "f15check drift" << (golden::model_edit_label().empty() ? "" : " (" + golden::model_edit_label() + ")") << ": "
+            << items.size() << " quantities moved against golden/baselines.json\n";
+        print_drift(items, out);
+        if (!before.empty()) {
+            const auto after = golden::evaluate_claims(claims, /*tolerate_failures=*/true);
+            int changed = 0;
+            for (std::size_t i = 0; i < before.size(); ++i)
+                for (std::size_t j = 0; j < before[i].checks.size(); ++j) {
+                    const auto& a = before[i].checks[j];
+                    const auto& b = after[i].checks[j];
+                    if (a.status != b.status || std::abs(a.measured - b.measured) > 1e-6 * (1 + std::abs(a.measured))) {
+                        ++changed;
+                        char buf[200];
+                        std::snprintf(buf, sizeof buf, "%.6g -> %.6g", a.measured, b.measured);
+                        out << "  claim " << before[i].id << " " << a.measure << ": " << buf << " (" << a.status << " -> " << b.status << ")\n";
+                    }
+                }
+            out << "f15check drift: " << changed << " claim checks moved\n";
+        }
+        return items.empty() ? 0 : 1;
+    } catch (const std::exception& e) {
+        err << "f15check drift: " << e.what() << "\n";
+        return 2;
+    }
+}
+
+}  // namespace f15::cli
