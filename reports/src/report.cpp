@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "f15/aircraft/run_output.hpp"
+#include "f15/golden/baselines.hpp"
 #include "f15/golden/scorecard.hpp"
 #include "f15/golden/thesis_runs.hpp"
 #include "f15/reports/auto_format.hpp"
@@ -98,11 +99,12 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
         // Equilibrium runs: outputs, AUTO files, diagrams.
         auto t0 = Clock::now();
         const auto runs = names_in(root / "checks/f15/runs");
-        std::map<std::string, const aircraft::RunResult*> run_results;
+        // Copies: the golden caches are cleared whenever a model edit is set (claim M1, variants).
+        std::map<std::string, aircraft::RunResult> run_results;
         for (std::size_t i = 0; i < runs.size(); ++i) {
             progress << "[report] run " << i + 1 << "/" << runs.size() << ": " << runs[i] << "\n" << std::flush;
             const auto& r = golden::thesis_run(runs[i]);
-            run_results[runs[i]] = &r;
+            run_results[runs[i]] = r;
             aircraft::write_run_outputs(r, tmp / "runs" / runs[i]);
             write_auto_files(r, tmp / "runs" / runs[i]);
             bifurcation_figure(r, overlays[runs[i]], tmp / "figures" / (runs[i] + ".svg"));
@@ -112,11 +114,11 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
         // Simulations: outputs and time histories.
         t0 = Clock::now();
         const auto sims = names_in(root / "checks/f15/simulations");
-        std::map<std::string, const aircraft::SimulationResult*> sim_results;
+        std::map<std::string, aircraft::SimulationResult> sim_results;
         for (std::size_t i = 0; i < sims.size(); ++i) {
             progress << "[report] simulation " << i + 1 << "/" << sims.size() << ": " << sims[i] << "\n" << std::flush;
             const auto& r = golden::thesis_simulation(sims[i]);
-            sim_results[sims[i]] = &r;
+            sim_results[sims[i]] = r;
             aircraft::write_simulation_outputs(r, tmp / "simulations" / sims[i]);
             history_figure(r, tmp / "figures" / (sims[i] + ".svg"));
         }
@@ -145,7 +147,8 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
           << " within tolerance</span><span class=\"badge bad\">" << summary.discrepant << " discrepant</span><span class=\"badge pend\">"
           << summary.pending << " pending</span> of " << summary.claims << " claims.</p>\n";
         h << "<p class=\"small\">Contents: <a href=\"#scorecard\">golden scorecard</a> &middot; <a href=\"#diagrams\">bifurcation diagrams</a> &middot; "
-             "<a href=\"#histories\">time histories</a> &middot; <a href=\"#metadata\">run metadata</a></p>\n";
+             "<a href=\"#histories\">time histories</a> &middot; <a href=\"#drift\">drift</a> &middot; <a href=\"#variants\">variants</a> &middot; "
+             "<a href=\"#sensitivity\">transcription sensitivity</a> &middot; <a href=\"#metadata\">run metadata</a></p>\n";
 
         h << "<h2 id=\"scorecard\">Golden scorecard</h2>\n<p class=\"small\">Thesis values with the precision the thesis gives and the "
              "tolerance used (and why); a discrepant check carries the measured value and the cause found. Source: "
@@ -176,7 +179,7 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
              "breakpoint; shaded bands are thesis values with their tolerance. Each run's branch.json, special_points.json, "
              "branch.csv and AUTO-07p files (b., s., d.) are in runs/NAME/.</p>\n";
         for (const auto& name : runs) {
-            const auto& r = *run_results[name];
+            const auto& r = run_results.at(name);
             h << "<figure id=\"fig-" << name << "\"><img src=\"figures/" << name << ".svg\" alt=\"" << name << "\"><figcaption><b>" << name
               << "</b>: " << esc(r.spec.description) << " <a href=\"runs/" << name << "/special_points.json\">special points</a>, <a href=\"runs/"
               << name << "/b." << name << "\">b." << name << "</a></figcaption></figure>\n<table><tr><th>type</th><th>"
@@ -195,7 +198,7 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
         h << "<h2 id=\"histories\">Time histories</h2>\n<p class=\"small\">From the stable spin at elevator -19.14 deg; event times marked "
              "(recovery: alpha below 30 deg and |r| below 0.5 rad/s held for 2 s).</p>\n";
         for (const auto& name : sims) {
-            const auto& r = *sim_results[name];
+            const auto& r = sim_results.at(name);
             h << "<figure id=\"fig-" << name << "\"><img src=\"figures/" << name << ".svg\" alt=\"" << name << "\"><figcaption><b>" << name
               << "</b>: " << esc(r.spec.description) << " <a href=\"simulations/" << name << "/events.json\">events</a>, <a href=\"simulations/"
               << name << "/history.csv\">history</a>. Events:";
@@ -204,7 +207,75 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
             h << "</figcaption></figure>\n";
         }
 
-        part_seconds["report page"] = 0.0;
+        // Drift against the pinned baselines, the variant comparison, transcription sensitivity.
+        t0 = Clock::now();
+        progress << "[report] drift and variants\n" << std::flush;
+        h << "<h2 id=\"drift\">Drift against the pinned baselines</h2>\n";
+        try {
+            const json pinned = golden::load_baselines();
+            const auto items = golden::compare_baselines(pinned, golden::compute_baselines(), claims);
+            h << "<p>" << items.size() << " quantities moved against golden/baselines.json (written by <code>f15check bless</code>).</p>\n";
+            if (!items.empty()) {
+                h << "<table><tr><th>quantity</th><th>baseline</th><th>now</th><th>tolerance</th><th>claims</th></tr>\n";
+                for (std::size_t i = 0; i < items.size() && i < 200; ++i) {
+                    std::string cl;
+                    for (const auto& c : items[i].claims) cl += c + " ";
+                    h << "<tr class=\"bad\"><td>" << esc(items[i].what) << " " << esc(items[i].note) << "</td><td class=\"num\">" << num(items[i].old_value)
+                      << "</td><td class=\"num\">" << num(items[i].new_value) << "</td><td class=\"num\">" << num(items[i].tolerance) << "</td><td>"
+                      << esc(cl) << "</td></tr>\n";
+                }
+                h << "</table>\n";
+            }
+            h << "<h2 id=\"variants\">Variants</h2>\n<p class=\"small\">Each variant's change applied to every run; what moves against the "
+                 "pinned baselines (special-point parameters and event times), and which claim checks change.</p>\n";
+            for (const std::string v : {"cndr_corrected", "baumann_old_cmq"}) {
+                const model::ModelVariant target = model::variant_by_name(v);
+                golden::set_model_edit([target](model::ModelVariant& m) {
+                    if (target.cmq == model::PitchDampingFit::baumann_old) m.cmq = target.cmq;
+                    if (target.cndr_corrected) m.cndr_corrected = true;
+                }, v);
+                const auto moved = golden::compare_baselines(pinned, golden::compute_baselines(), claims);
+                const auto edited = golden::evaluate_claims(claims, true);
+                golden::set_model_edit({}, "");
+                h << "<h3>" << v << "</h3>\n<table><tr><th>moved</th><th>baseline</th><th>" << v << "</th><th>change</th></tr>\n";
+                int shown = 0;
+                for (const auto& d : moved) {
+                    const bool key = d.what.find(": parameter") != std::string::npos || d.what.find(" time") != std::string::npos || !d.note.empty();
+                    if (!key || shown++ > 60) continue;
+                    h << "<tr><td>" << esc(d.what) << " " << esc(d.note) << "</td><td class=\"num\">" << num(d.old_value) << "</td><td class=\"num\">"
+                      << num(d.new_value) << "</td><td class=\"num\">" << num(d.new_value - d.old_value) << "</td></tr>\n";
+                }
+                h << "</table>\n<p>Claim checks that change:</p><table><tr><th>check</th><th>baseline model</th><th>" << v << "</th></tr>\n";
+                for (std::size_t i = 0; i < results.size(); ++i)
+                    for (std::size_t j = 0; j < results[i].checks.size(); ++j) {
+                        const auto& a = results[i].checks[j];
+                        const auto& b = edited[i].checks[j];
+                        if (a.status == b.status && !(std::abs(a.measured - b.measured) > 1e-6 * (1 + std::abs(a.measured)))) continue;
+                        h << "<tr><td>" << results[i].id << " " << esc(a.measure) << "</td><td class=\"" << status_class(a.status) << "\">" << num(a.measured)
+                          << " (" << a.status << ")</td><td class=\"" << status_class(b.status) << "\">" << num(b.measured) << " (" << b.status << ")</td></tr>\n";
+                    }
+                h << "</table>\n";
+            }
+        } catch (const std::runtime_error& e) {
+            h << "<p class=\"bad\">No drift check: " << esc(e.what()) << "</p>\n";
+        }
+        part_seconds["drift and variants"] = since(t0);
+        t0 = Clock::now();
+        progress << "[report] transcription sensitivity\n" << std::flush;
+        h << "<h2 id=\"sensitivity\">Transcription sensitivity</h2>\n<p class=\"small\">Each numeric rejected candidate of the spec's "
+             "ambiguity table (model/spec/MODEL-SPEC.md section 12) put in alone: how many claim checks move, the largest move in units of "
+             "its tolerance, and the status changes. It tells which uncertain readings of the listing matter.</p>\n"
+             "<table><tr><th>ambiguity</th><th>source</th><th>literal</th><th>checks moved</th><th>largest move / tolerance</th><th>status changes</th></tr>\n";
+        for (const auto& r : golden::transcription_sensitivity()) {
+            std::string changes;
+            for (const auto& c : r.status_changes) changes += esc(c) + "<br>";
+            h << "<tr class=\"" << (r.status_changes.empty() ? (r.checks_moved ? "tol" : "ok") : "bad") << "\"><td>" << r.ambiguity << "</td><td>"
+              << r.source << "</td><td class=\"num\">" << esc(r.text) << "</td><td class=\"num\">" << r.checks_moved << "</td><td class=\"num\">"
+              << num(r.largest_move_over_tolerance) << " " << esc(r.largest_move_check) << "</td><td class=\"small\">" << changes << "</td></tr>\n";
+        }
+        h << "</table>\n";
+        part_seconds["transcription sensitivity"] = since(t0);
+
         h << "<h2 id=\"metadata\">Run metadata</h2>\n<table>\n";
         const std::time_t now = std::time(nullptr);
         char date[64];
@@ -213,7 +284,7 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
         h << "<tr><th>compiler</th><td>" << esc(__VERSION__) << "</td></tr>\n<tr><th>flags</th><td>" << esc(F15_CXX_FLAGS) << "</td></tr>\n";
         h << "<tr><th>date</th><td>" << date << "</td></tr>\n";
         for (const auto& [part, s] : part_seconds)
-            if (part != "report page") h << "<tr><th>wall time: " << esc(part) << "</th><td>" << num(s) << " s</td></tr>\n";
+            h << "<tr><th>wall time: " << esc(part) << "</th><td>" << num(s) << " s</td></tr>\n";
         summary.seconds = since(t_all);
         h << "<tr><th>wall time: whole report</th><td>" << num(summary.seconds) << " s</td></tr>\n</table>\n</body></html>\n";
         std::ofstream(tmp / "index.html") << h.str();

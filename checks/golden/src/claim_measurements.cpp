@@ -127,6 +127,27 @@ double low_alpha_hopf_count(const std::string& run) {
     return n;
 }
 
+// A quantity measured with the Cn-delta-r correction added to whatever model edit is in force,
+// minus the same quantity without it (claim M1). The edit in force is restored afterwards.
+double change_under_cndr_correction(const std::function<double()>& quantity) {
+    const ModelEdit previous = model_edit();
+    const std::string label = model_edit_label();
+    const double base = quantity();
+    set_model_edit([previous](model::ModelVariant& v) {
+        if (previous) previous(v);
+        v.cndr_corrected = true;
+    }, label + "+cndr_corrected");
+    double corrected = kNaN;
+    try {
+        corrected = quantity();
+    } catch (...) {
+        set_model_edit(previous, label);
+        throw;
+    }
+    set_model_edit(previous, label);
+    return corrected - base;
+}
+
 double max_parameter(const std::string& run) {
     double m = -1e9;
     for (const auto& p : all_points(thesis_run(run))) m = std::max(m, p.lambda);
@@ -304,6 +325,14 @@ const std::map<std::string, std::function<double()>>& claim_measurements() {
          }},
         {"V6.yaw_vector_20_spins_the_other_way", [] { return double(std::isfinite(event_time(thesis_simulation("spin_yaw_vector_20"), "spin_direction_change"))); }},
         // Model notes.
+        {"M1.cndr_correction_moves_antispin_recovery", [] {
+             const double d = change_under_cndr_correction([] { return event_time(thesis_simulation("spin_rudder_antispin"), "recovery"); });
+             return double(std::abs(d) > 1e-4);  // the event tolerance of the drift check
+         }},
+        {"M1.cndr_correction_moves_rudder_sweep", [] {
+             const double d = change_under_cndr_correction([] { return stable_stretch("spin_rudder", 60, 90).width(); });
+             return double(std::abs(d) > 1e-7);  // the parameter tolerance of the drift check
+         }},
         {"M3.max_thrust_to_weight", [] { return max_parameter("low_alpha_thrust") / 37.0; }},
     };
     return m;

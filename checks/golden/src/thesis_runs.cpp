@@ -43,6 +43,7 @@ void set_model_edit(ModelEdit apply, std::string label) {
     simulation_cache().clear();
 }
 const std::string& model_edit_label() { return edit().label; }
+const ModelEdit& model_edit() { return edit().apply; }
 
 const aircraft::RunResult& thesis_run(const std::string& name) {
     auto& cache = run_cache();

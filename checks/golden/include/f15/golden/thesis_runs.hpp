@@ -20,6 +20,7 @@ const std::string& repository_root();
 using ModelEdit = std::function<void(model::ModelVariant&)>;
 void set_model_edit(ModelEdit apply, std::string label);
 const std::string& model_edit_label();
+const ModelEdit& model_edit();
 
 // The result of checks/f15/runs/NAME.json (computed on first use, then cached).
 const aircraft::RunResult& thesis_run(const std::string& name);
