@@ -52,12 +52,12 @@ double locate(const Dense& dense, double a, double b, Pred pred) {
 SimulationSpec parse_simulation(const json& doc, const std::string& source) {
     const JsonReader r(source);
     if (!doc.is_object()) r.fail("(top level)", "must be a JSON object");
-    r.only(doc, {"schema", "name", "description", "claims", "kind", "variant", "start", "perturbation", "controls",
-                 "duration", "output_step", "tolerance", "recovery"}, "");
     SimulationSpec s;
     s.source = source;
     if (r.string(r.need(doc, "schema", ""), "schema") != "f15check-run/1") r.fail("schema", "must be \"f15check-run/1\"");
     if (r.string(r.need(doc, "kind", ""), "kind") != "simulation") r.fail("kind", "must be \"simulation\" for f15check simulate");
+    r.only(doc, {"schema", "name", "description", "claims", "kind", "variant", "start", "perturbation", "controls",
+                 "duration", "output_step", "tolerance", "recovery"}, "");
     s.name = r.string(r.need(doc, "name", ""), "name");
     if (doc.contains("description")) s.description = r.string(doc["description"], "description");
     if (doc.contains("claims")) {

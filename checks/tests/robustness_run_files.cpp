@@ -1,0 +1,127 @@
+// Malformed inputs to `f15check run`, `simulate`, `drift` and `report` (label `robustness`): each
+// exits 2 with one line naming the file and the field, and writes nothing.
+#include <catch2/catch.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Outcome {
+    int status;
+    std::string err;
+    bool wrote_output;
+};
+
+Outcome run_tool(const std::string& args_before_file, const std::string& content) {
+    static int n = 0;
+    const fs::path dir = fs::temp_directory_path() / ("f15check_robust_" + std::to_string(::getpid()) + "_" + std::to_string(n++));
+    fs::create_directories(dir);
+    std::ofstream(dir / "in.json") << content;
+    const fs::path out = dir / "out";
+    const std::string cmd = std::string(F15CHECK_EXE) + " " + args_before_file + " " + (dir / "in.json").string() + " --out " +
+                            out.string() + " > /dev/null 2> " + (dir / "err").string();
+    const int rc = std::system(cmd.c_str());
+    std::ifstream e(dir / "err");
+    std::stringstream s;
+    s << e.rdbuf();
+    Outcome o{WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, s.str(), fs::exists(out) && !fs::is_empty(out)};
+    fs::remove_all(dir);
+    return o;
+}
+
+const std::string kGoodStart = R"("start": {"state": [72.44, -4.68, 0.612, -0.0875, 1.932, -17.56, -2.59, 0.2329], "params": [-19.14, 0, 0, 4.15, 4.15, 0, 0, 8.3]})";
+
+std::string run_file(const std::string& extra, const std::string& start = kGoodStart, const std::string& parameter = "\"elevator\"",
+                     const std::string& range = "[-30, 15]") {
+    return "{\"schema\": \"f15check-run/1\", \"name\": \"t\", \"kind\": \"equilibrium\", " + start + ", \"parameter\": " + parameter +
+           ", \"range\": " + range + (extra.empty() ? "" : ", " + extra) + "}";
+}
+std::string sim_file(const std::string& extra, const std::string& start = kGoodStart) {
+    return "{\"schema\": \"f15check-run/1\", \"name\": \"t\", \"kind\": \"simulation\", " + start + ", \"duration\": 1" +
+           (extra.empty() ? "" : ", " + extra) + "}";
+}
+
+}  // namespace
+
+TEST_CASE("malformed run files are rejected with the field named, and nothing is written", "[robustness]") {
+    struct Case {
+        std::string what, content, expected;
+    };
+    const std::vector<Case> cases = {
+        {"not JSON", "{\"schema\": ", "not valid JSON"},
+        {"top level array", "[1, 2]", "(top level): must be a JSON object"},
+        {"wrong schema", "{\"schema\": \"f15check-run/9\", \"name\": \"t\"}", "schema: must be \"f15check-run/1\""},
+        {"unknown field", run_file("\"colour\": 3"), "colour: unknown field"},
+        {"missing name", "{\"schema\": \"f15check-run/1\", \"kind\": \"equilibrium\"}", "name: missing"},
+        {"unknown kind", "{\"schema\": \"f15check-run/1\", \"name\": \"t\", \"kind\": \"cycles\"}", "kind: \"cycles\" is not supported"},
+        {"unknown parameter", run_file("", kGoodStart, "\"flaps\""), "unknown parameter 'flaps'"},
+        {"range reversed", run_file("", kGoodStart, "\"elevator\"", "[15, -30]"), "range: min must be below max"},
+        {"range not an array", run_file("", kGoodStart, "\"elevator\"", "5"), "range: must be [min, max]"},
+        {"start outside range", run_file("", kGoodStart, "\"elevator\"", "[0, 15]"), "lies outside the range"},
+        {"state too short", run_file("", R"("start": {"state": [1, 2, 3], "params": [0, 0, 0, 4, 4, 0, 0, 8]})"), "start.state: must be an array of 8 numbers"},
+        {"alpha outside the fits", run_file("", R"("start": {"state": [95, 0, 0, 0, 0, 0, 0, 0.3], "params": [-19.14, 0, 0, 4, 4, 0, 0, 8]})", "\"elevator\""),
+         "start.state[0] (alpha) = 95 is outside the model: allowed -20 <= alpha <= 90 deg"},
+        {"V zero", run_file("", R"("start": {"state": [10, 0, 0, 0, 0, 0, 0, 0], "params": [-19.14, 0, 0, 4, 4, 0, 0, 8]})"), "start.state[7] (V/1000)"},
+        {"theta 90", run_file("", R"("start": {"state": [10, 0, 0, 0, 0, 90, 0, 0.3], "params": [-19.14, 0, 0, 4, 4, 0, 0, 8]})"), "start.state[5] (theta)"},
+        {"non-finite number", run_file("", R"("start": {"state": [10, 0, 0, 0, 0, 0, 0, 1e999], "params": [-19.14, 0, 0, 4, 4, 0, 0, 8]})"), "not valid JSON"},
+        {"string in params", run_file("", R"("start": {"state": [10, 0, 0, 0, 0, 0, 0, 0.3], "params": [-19.14, "x", 0, 4, 4, 0, 0, 8]})"), "start.params[1]: must be a number"},
+        {"unknown variant", run_file("\"variant\": \"f14a\""), "variant: variant: unknown name 'f14a'"},
+        {"bad override", run_file("\"overrides\": [{\"ambiguity\": \"A-01\", \"source\": \"Q\"}]"), "overrides[0]: literal override: no numeric candidate 'Q'"},
+        {"ds out of range", run_file("\"settings\": {\"ds\": -1}"), "settings.ds: -1 is outside the allowed range"},
+        {"unknown setting", run_file("\"settings\": {\"speed\": 2}"), "settings.speed: unknown field"},
+        {"bad direction", run_file("\"direction\": \"sideways\""), "direction: \"sideways\" is not allowed"},
+        {"branch_switching not bool", run_file("\"branch_switching\": 1"), "branch_switching: must be true or false"},
+        {"start that does not converge", run_file("", R"("start": {"state": [40, 10, 2, 1, -2, 30, 40, 0.9], "params": [-19.14, 0, 0, 4, 4, 0, 0, 8]})"),
+         "Newton did not converge"},
+    };
+    for (const auto& c : cases) {
+        INFO(c.what << ": " << c.content);
+        const auto o = run_tool("run", c.content);
+        CHECK(o.status == 2);
+        CHECK(o.err.find(c.expected) != std::string::npos);
+        CHECK_FALSE(o.wrote_output);
+    }
+}
+
+TEST_CASE("malformed simulation files are rejected with the field named, and nothing is written", "[robustness]") {
+    struct Case {
+        std::string what, content, expected;
+    };
+    const std::vector<Case> cases = {
+        {"equilibrium file given to simulate", run_file(""), "kind: must be \"simulation\""},
+        {"missing duration", "{\"schema\": \"f15check-run/1\", \"name\": \"t\", \"kind\": \"simulation\", " + kGoodStart + "}", "duration: missing"},
+        {"negative duration", sim_file("").replace(sim_file("").find("\"duration\": 1"), 13, "\"duration\": -5"), "duration: -5 is outside the allowed range"},
+        {"controls out of order", sim_file("\"controls\": [{\"at\": 2, \"set\": {\"rudder\": 1}}, {\"at\": 1, \"set\": {\"rudder\": 2}}]"), "controls[1].at: steps must be in time order"},
+        {"unknown control", sim_file("\"controls\": [{\"at\": 0, \"set\": {\"flaps\": 1}}]"), "unknown parameter 'flaps'"},
+        {"empty set", sim_file("\"controls\": [{\"at\": 0, \"set\": {}}]"), "controls[0].set: must be an object of parameter: value"},
+        {"bad tolerance", sim_file("\"tolerance\": {\"absolute\": 1}"), "tolerance.absolute: 1 is outside the allowed range"},
+        {"unknown recovery field", sim_file("\"recovery\": {\"beta\": 1}"), "recovery.beta: unknown field"},
+    };
+    for (const auto& c : cases) {
+        INFO(c.what << ": " << c.content);
+        const auto o = run_tool("simulate", c.content);
+        CHECK(o.status == 2);
+        CHECK(o.err.find(c.expected) != std::string::npos);
+        CHECK_FALSE(o.wrote_output);
+    }
+}
+
+TEST_CASE("bad command lines are rejected by the tool", "[robustness]") {
+    auto status = [](const std::string& args) {
+        const int rc = std::system((std::string(F15CHECK_EXE) + " " + args + " > /dev/null 2>&1").c_str());
+        return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+    };
+    CHECK(status("") != 0);                                     // a subcommand is required
+    CHECK(status("fly") != 0);                                  // unknown subcommand
+    CHECK(status("run") != 0);                                  // RUNFILE and --out missing
+    CHECK(status("run /nonexistent.json --out /tmp/x") == 2);   // cannot be opened
+    CHECK(status("drift --variant f14") == 2);                  // unknown variant
+    CHECK(status("drift --candidate A-99:seed") == 2);          // unknown candidate
+    CHECK(status("drift --candidate nonsense") == 2);           // not AMBIGUITY:SOURCE
+}
