@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "f15/golden/scorecard.hpp"
+#include "f15/golden/thesis_runs.hpp"
 #include "f15/reports/auto_format.hpp"
 #include "f15/reports/report.hpp"
 
@@ -103,5 +104,7 @@ TEST_CASE("the AUTO-format files read back to the special points of the JSON", "
         }
         ++runs;
     }
-    CHECK(runs == 26);
+    int files = 0;
+    for (const auto& f : fs::directory_iterator(f15::golden::repository_root() + "/checks/f15/runs")) files += f.path().extension() == ".json";
+    CHECK(runs == files);
 }

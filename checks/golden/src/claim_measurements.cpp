@@ -240,6 +240,14 @@ const std::map<std::string, std::function<double()>>& claim_measurements() {
          }},
         {"A2.stable_alpha_min", [] { const auto s = stable_stretch("spin_thrust_left", 60, 90); return std::min(s.alpha_at_lo, s.alpha_at_hi); }},
         {"A2.stable_alpha_max", [] { const auto s = stable_stretch("spin_thrust_left", 60, 90); return std::max(s.alpha_at_lo, s.alpha_at_hi); }},
+        {"A3.left_spin_stable_region_exists", [] {
+             const auto s = stable_stretch("left_spin_thrust_left", 60, 90);
+             return double(std::isfinite(s.lo) && s.alpha_at_lo > 60);
+         }},
+        {"A3.left_spin_stable_left_engine_klbf", [] {
+             const auto s = stable_stretch("left_spin_thrust_left", 60, 90);
+             return 0.5 * (s.lo + s.hi);
+         }},
         {"A4.stable_alpha_min", [] { const auto s = stable_stretch("spin_thrust_right", 50, 60); return std::min(s.alpha_at_lo, s.alpha_at_hi); }},
         {"A4.stable_alpha_max", [] { const auto s = stable_stretch("spin_thrust_right", 50, 60); return std::max(s.alpha_at_lo, s.alpha_at_hi); }},
         {"A5.fold_right_engine_klbf", [] {
