@@ -125,3 +125,29 @@ TEST_CASE("bad command lines are rejected by the tool", "[robustness]") {
     CHECK(status("drift --candidate A-99:seed") == 2);          // unknown candidate
     CHECK(status("drift --candidate nonsense") == 2);           // not AMBIGUITY:SOURCE
 }
+
+TEST_CASE("the same run twice gives bit-identical output files", "[robustness][determinism]") {
+    // The suite is single-threaded and its numerics deterministic: a rerun must reproduce every
+    // byte (the drift check against the pinned baselines relies on it).
+    const fs::path dir = fs::temp_directory_path() / ("f15check_determinism_" + std::to_string(::getpid()));
+    const std::string root = F15_SOURCE_DIR;
+    for (const std::string& pass : {"a", "b"}) {
+        CHECK(std::system((std::string(F15CHECK_EXE) + " run " + root + "/checks/f15/runs/low_alpha_elevator.json --out " +
+                           (dir / pass / "run").string() + " 2> /dev/null").c_str()) == 0);
+        CHECK(std::system((std::string(F15CHECK_EXE) + " simulate " + root + "/checks/f15/simulations/spin_rudder_antispin.json --out " +
+                           (dir / pass / "sim").string() + " 2> /dev/null").c_str()) == 0);
+    }
+    auto slurp = [](const fs::path& p) {
+        std::ifstream in(p, std::ios::binary);
+        std::stringstream s;
+        s << in.rdbuf();
+        return s.str();
+    };
+    for (const char* f : {"run/branch.json", "run/special_points.json", "run/branch.csv", "sim/history.csv", "sim/events.json"}) {
+        INFO(f);
+        const std::string a = slurp(dir / "a" / f), b = slurp(dir / "b" / f);
+        CHECK_FALSE(a.empty());
+        CHECK(a == b);
+    }
+    fs::remove_all(dir);
+}
