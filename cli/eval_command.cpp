@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "commands.hpp"
+#include "f15/aircraft/reference_options.hpp"
 #include "f15/model/domain.hpp"
 #include "f15/model/fast_model.hpp"
 #include "f15/reference/model.hpp"
@@ -138,12 +139,7 @@ std::string evaluate_one(const json& obj, const std::string& where) {
         out += vector_json(f.data(), 8) + ",\n  \"coefficients\": " + coefficients_json(c) +
                ",\n  \"jacobian\": " + matrix_json(jac.states) + ",\n  \"jacobian_params\": " + matrix_json(jac.params);
     } else {
-        reference::Options opt;
-        opt.cmq = variant.cmq == model::PitchDampingFit::baumann_old ? reference::PitchDampingFit::baumann_old
-                                                                     : reference::PitchDampingFit::mcdonnell_new;
-        opt.thrust = variant.thrust == model::ThrustInput::total_thrust ? reference::ThrustInput::total_thrust
-                                                                        : reference::ThrustInput::per_engine;
-        opt.cndr_corrected = variant.cndr_corrected;
+        const reference::Options opt = aircraft::reference_options(variant);
         std::array<long double, 8> U, PAR;
         for (int i = 0; i < 8; ++i) {
             U[i] = u[i];

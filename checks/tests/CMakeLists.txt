@@ -13,7 +13,7 @@ function(f15_add_checks name label)
   catch_discover_tests(${name} PROPERTIES LABELS ${label})
 endfunction()
 
-set(F15_CHECK_LIBS f15_model f15_reference f15_spec_eval)
+set(F15_CHECK_LIBS f15_aircraft f15_spec_eval)
 f15_add_checks(f15_crosscheck_tests crosscheck
   crosscheck_families.cpp
   crosscheck_rhs.cpp

@@ -4,19 +4,11 @@
 
 #include "f15/model/types.hpp"
 #include "f15/model/variant.hpp"
-#include "f15/reference/model.hpp"
+#include "f15/aircraft/reference_options.hpp"
 
 namespace f15::checks {
 
-inline reference::Options reference_options(const model::ModelVariant& v) {
-    reference::Options o;
-    o.cmq = v.cmq == model::PitchDampingFit::baumann_old ? reference::PitchDampingFit::baumann_old
-                                                         : reference::PitchDampingFit::mcdonnell_new;
-    o.thrust = v.thrust == model::ThrustInput::total_thrust ? reference::ThrustInput::total_thrust
-                                                            : reference::ThrustInput::per_engine;
-    o.cndr_corrected = v.cndr_corrected;
-    return o;
-}
+using aircraft::reference_options;
 
 template <class T = long double>
 std::array<T, 8> reference_rhs(const model::StateVector& u, const model::ParamVector& p,

@@ -475,30 +475,38 @@ Totals<double> coeff_with_gradients(const ModelVariant& var, const double* c, co
     return {a.CX + t.CX.v, a.CY + t.CY.v, a.CZ + t.CZ.v, a.CLM + t.CLM.v, a.CMM + t.CMM.v, a.CNM + t.CNM.v};
 }
 
-// FUNX: the equations of motion (spec section 5).
-std::array<double, 8> funx(const std::array<double, 8>& U, const Totals<double>& C) {
-    const double V = U[7] * 1000.0;
-    const double inv_v = 1.0 / V;
-    const double P = U[2], Q = U[3], R = U[4];
+// The intermediate quantities of FUNX (spec section 5), shared by the value and the Jacobian.
+struct EomTerms {
+    double V, P, Q, R, CA, SA, CB, SB, CTHE, STHE, CPHI, SPHI, V2, K1V, G_V, ax, ay, az, TTHE;
+};
+EomTerms eom_terms(const std::array<double, 8>& U, const Totals<double>& C) {
+    EomTerms t;
+    t.V = U[7] * 1000.0;
+    t.P = U[2], t.Q = U[3], t.R = U[4];
     const double al = U[0] / DEGRAD, be = U[1] / DEGRAD, th = U[5] / DEGRAD, ph = U[6] / DEGRAD;
-    const double CA = std::cos(al), SA = std::sin(al), CB = std::cos(be), SB = std::sin(be);
-    const double CTHE = std::cos(th), STHE = std::sin(th), CPHI = std::cos(ph), SPHI = std::sin(ph);
-    const double V2 = V * V;
-    const double K1V = K1 * V;
-    const double G_V = G * inv_v;
-    const double ax = K1V * C.CX - G_V * STHE;
-    const double ay = K1V * C.CY + G_V * (CTHE * SPHI);
-    const double az = K1V * C.CZ + G_V * (CTHE * CPHI);
-    const double TTHE = STHE / CTHE;
+    t.CA = std::cos(al), t.SA = std::sin(al), t.CB = std::cos(be), t.SB = std::sin(be);
+    t.CTHE = std::cos(th), t.STHE = std::sin(th), t.CPHI = std::cos(ph), t.SPHI = std::sin(ph);
+    t.V2 = t.V * t.V;
+    t.K1V = K1 * t.V;
+    t.G_V = G / t.V;
+    t.ax = t.K1V * C.CX - t.G_V * t.STHE;
+    t.ay = t.K1V * C.CY + t.G_V * (t.CTHE * t.SPHI);
+    t.az = t.K1V * C.CZ + t.G_V * (t.CTHE * t.CPHI);
+    t.TTHE = t.STHE / t.CTHE;
+    return t;
+}
+
+// FUNX: the equations of motion (spec section 5).
+std::array<double, 8> funx(const std::array<double, 8>& U, const Totals<double>& C, const EomTerms& t) {
     std::array<double, 8> F;
-    F[0] = DEGRAD * (Q + (-(ax + R * SB) * SA + (az - P * SB) * CA) / CB);
-    F[1] = DEGRAD * (-(ax * SB + R) * CA + ay * CB - (az * SB - P) * SA);
-    F[2] = -K12 * (Q * R) + K13 * (P * Q) + (K14 * (C.CLM + K7 * C.CNM)) * V2;
-    F[3] = (K8 * C.CMM) * V2 + K9 * (P * R) + K10 * (R * R - P * P);
-    F[4] = K15 * (P * Q) - K16 * (Q * R) + (K17 * (K5 * C.CLM + C.CNM)) * V2;
-    F[5] = DEGRAD * (Q * CPHI - R * SPHI);
-    F[6] = DEGRAD * (P + TTHE * (Q * SPHI + R * CPHI));
-    F[7] = U[7] * ((ax * CA + az * SA) * CB + ay * SB);
+    F[0] = DEGRAD * (t.Q + (-(t.ax + t.R * t.SB) * t.SA + (t.az - t.P * t.SB) * t.CA) / t.CB);
+    F[1] = DEGRAD * (-(t.ax * t.SB + t.R) * t.CA + t.ay * t.CB - (t.az * t.SB - t.P) * t.SA);
+    F[2] = -K12 * (t.Q * t.R) + K13 * (t.P * t.Q) + (K14 * (C.CLM + K7 * C.CNM)) * t.V2;
+    F[3] = (K8 * C.CMM) * t.V2 + K9 * (t.P * t.R) + K10 * (t.R * t.R - t.P * t.P);
+    F[4] = K15 * (t.P * t.Q) - K16 * (t.Q * t.R) + (K17 * (K5 * C.CLM + C.CNM)) * t.V2;
+    F[5] = DEGRAD * (t.Q * t.CPHI - t.R * t.SPHI);
+    F[6] = DEGRAD * (t.P + t.TTHE * (t.Q * t.SPHI + t.R * t.CPHI));
+    F[7] = U[7] * ((t.ax * t.CA + t.az * t.SA) * t.CB + t.ay * t.SB);
     return F;
 }
 
@@ -507,26 +515,11 @@ std::array<double, 8> funx(const std::array<double, 8>& U, const Totals<double>&
 // in degrees (a factor 1/DEGRAD on their derivatives), V/1000 in thousands (a factor 1000).
 std::array<double, 8> funx_with_jacobian(const std::array<double, 8>& U, const Totals<double>& C,
                                          const CoefficientGradients& dC, Eigen::Matrix<double, 8, 16>& J) {
-    const double V = U[7] * 1000.0;
-    const double P = U[2], Q = U[3], R = U[4];
-    const double al = U[0] / DEGRAD, be = U[1] / DEGRAD, th = U[5] / DEGRAD, ph = U[6] / DEGRAD;
-    const double CA = std::cos(al), SA = std::sin(al), CB = std::cos(be), SB = std::sin(be);
-    const double CTHE = std::cos(th), STHE = std::sin(th), CPHI = std::cos(ph), SPHI = std::sin(ph);
-    const double V2 = V * V, K1V = K1 * V, G_V = G / V, G_V2 = G / V2;
-    const double ax = K1V * C.CX - G_V * STHE;
-    const double ay = K1V * C.CY + G_V * (CTHE * SPHI);
-    const double az = K1V * C.CZ + G_V * (CTHE * CPHI);
-    const double TTHE = STHE / CTHE;
-    // F itself, the same expressions as funx (sharing the trigonometry).
-    std::array<double, 8> F;
-    F[0] = DEGRAD * (Q + (-(ax + R * SB) * SA + (az - P * SB) * CA) / CB);
-    F[1] = DEGRAD * (-(ax * SB + R) * CA + ay * CB - (az * SB - P) * SA);
-    F[2] = -K12 * (Q * R) + K13 * (P * Q) + (K14 * (C.CLM + K7 * C.CNM)) * V2;
-    F[3] = (K8 * C.CMM) * V2 + K9 * (P * R) + K10 * (R * R - P * P);
-    F[4] = K15 * (P * Q) - K16 * (Q * R) + (K17 * (K5 * C.CLM + C.CNM)) * V2;
-    F[5] = DEGRAD * (Q * CPHI - R * SPHI);
-    F[6] = DEGRAD * (P + TTHE * (Q * SPHI + R * CPHI));
-    F[7] = U[7] * ((ax * CA + az * SA) * CB + ay * SB);
+    const EomTerms t = eom_terms(U, C);
+    const std::array<double, 8> F = funx(U, C, t);
+    const double V = t.V, P = t.P, Q = t.Q, R = t.R, CA = t.CA, SA = t.SA, CB = t.CB, SB = t.SB;
+    const double CTHE = t.CTHE, STHE = t.STHE, CPHI = t.CPHI, SPHI = t.SPHI, TTHE = t.TTHE;
+    const double V2 = t.V2, K1V = t.K1V, G_V = t.G_V, G_V2 = G / V2, ax = t.ax, ay = t.ay, az = t.az;
     const double deg = 1.0 / DEGRAD;  // d(rad)/d(deg)
     constexpr double kfps = 1000.0;   // dV/d(V/1000)
 
@@ -619,24 +612,24 @@ FastModel::FastModel(ModelVariant variant) : variant_(std::move(variant)) {
     generated::expand_literals(variant_.literals.data(), expanded_.data());
 }
 
+namespace {
+std::array<double, 8> to_array(const Eigen::Matrix<double, 8, 1>& v) {
+    std::array<double, 8> a;
+    for (int i = 0; i < 8; ++i) a[i] = v[i];
+    return a;
+}
+}  // namespace
+
 StateVector FastModel::rhs(const StateVector& u, const ParamVector& p, Coefficients* coefficients) const {
-    std::array<double, 8> U, PAR;
-    for (int i = 0; i < 8; ++i) {
-        U[i] = u[i];
-        PAR[i] = p[i];
-    }
+    const std::array<double, 8> U = to_array(u), PAR = to_array(p);
     const Totals<double> C = coeff(variant_, expanded_.data(), U, PAR);
     if (coefficients) *coefficients = as_coefficients(C);
-    return StateVector(funx(U, C).data());
+    return StateVector(funx(U, C, eom_terms(U, C)).data());
 }
 
 StateVector FastModel::rhs_and_jacobians(const StateVector& u, const ParamVector& p, Jacobians& jac,
                                          Coefficients* coefficients) const {
-    std::array<double, 8> U, PAR;
-    for (int i = 0; i < 8; ++i) {
-        U[i] = u[i];
-        PAR[i] = p[i];
-    }
+    const std::array<double, 8> U = to_array(u), PAR = to_array(p);
     CoefficientGradients dC;
     const Totals<double> C = coeff_with_gradients(variant_, expanded_.data(), U, PAR, dC);
     if (coefficients) *coefficients = as_coefficients(C);

@@ -46,13 +46,6 @@ std::string num(double x) {
     std::snprintf(buf, sizeof buf, "%.6g", x);
     return buf;
 }
-std::vector<std::string> names_in(const fs::path& dir) {
-    std::vector<std::string> n;
-    for (const auto& e : fs::directory_iterator(dir))
-        if (e.path().extension() == ".json") n.push_back(e.path().stem().string());
-    std::sort(n.begin(), n.end());
-    return n;
-}
 std::string command_output(const std::string& cmd) {
     std::string out;
     if (FILE* p = popen(cmd.c_str(), "r")) {
@@ -98,7 +91,7 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
 
         // Equilibrium runs: outputs, AUTO files, diagrams.
         auto t0 = Clock::now();
-        const auto runs = names_in(root / "checks/f15/runs");
+        const auto runs = golden::thesis_run_names();
         // Copies: the golden caches are cleared whenever a model edit is set (claim M1, variants).
         std::map<std::string, aircraft::RunResult> run_results;
         for (std::size_t i = 0; i < runs.size(); ++i) {
@@ -113,7 +106,7 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
 
         // Simulations: outputs and time histories.
         t0 = Clock::now();
-        const auto sims = names_in(root / "checks/f15/simulations");
+        const auto sims = golden::thesis_simulation_names();
         std::map<std::string, aircraft::SimulationResult> sim_results;
         for (std::size_t i = 0; i < sims.size(); ++i) {
             progress << "[report] simulation " << i + 1 << "/" << sims.size() << ": " << sims[i] << "\n" << std::flush;

@@ -103,13 +103,7 @@ private:
     Eval evaluate(const Vector& x, const Vector& t_ref) const {
         Eval e;
         e.x = x;
-        Vector f, fl;
-        Matrix fu;
-        p_.jacobians(u_of(x), lambda_of(x), f, fu, fl);
-        Matrix A(n_ + 1, n_ + 1);
-        A.topLeftCorner(n_, n_) = fu;
-        A.topRightCorner(n_, 1) = fl;
-        A.row(n_) = t_ref.transpose();
+        Matrix A = bordered(x, t_ref);
         Vector rhs = Vector::Zero(n_ + 1);
         rhs[n_] = 1.0;
         e.t = A.partialPivLu().solve(rhs);
@@ -117,7 +111,7 @@ private:
         if (e.t.dot(t_ref) < 0.0) e.t = -e.t;
         A.row(n_) = e.t.transpose();
         e.det = A.partialPivLu().determinant();
-        e.stab = stability_of(fu);
+        e.stab = stability_of(A.topLeftCorner(n_, n_));
         e.piece = p_.smooth_piece(u_of(x), lambda_of(x));
         return e;
     }
@@ -267,13 +261,8 @@ void Continuer::add_branch_point(const Eval& A, const Eval& B, double h) {
     // direction of which is this branch's tangent t; the other is the null vector of the bordered
     // matrix [fu fl; t^T] (singular exactly there: that is the BP test). Unlike the two smallest
     // singular vectors of [fu fl], it does not depend on how the states are scaled.
-    Vector f, fl;
-    Matrix fu;
-    p_.jacobians(u_of(e.x), lambda_of(e.x), f, fu, fl);
-    Matrix M(n_ + 1, n_ + 1);
-    M.topLeftCorner(n_, n_) = fu;
-    M.topRightCorner(n_, 1) = fl;
-    M.row(n_) = e.t.transpose();
+    const Matrix M = bordered(e.x, e.t);
+    const Matrix fu = M.topLeftCorner(n_, n_);
     Eigen::JacobiSVD<Matrix> svd(M, Eigen::ComputeFullV);
     Vector other = svd.matrixV().col(n_);
     // At a symmetry-breaking pitchfork the other branch leaves along the eigenvector of fu for the

@@ -2,6 +2,8 @@
 // Reading the suite's JSON input files with errors that name the file, the field and what is
 // allowed ("FILE: FIELD: ..."), thrown as RunFileError.
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -62,5 +64,18 @@ private:
     std::string source_;
 };
 
+
+// The JSON document of a file; RunFileError naming the file when it cannot be read or parsed.
+inline json read_json_file(const std::filesystem::path& path) {
+    std::ifstream in(path);
+    if (!in) throw RunFileError(path.string() + ": cannot be opened");
+    std::stringstream buf;
+    buf << in.rdbuf();
+    try {
+        return json::parse(buf.str());
+    } catch (const json::exception& e) {
+        throw RunFileError(path.string() + ": not valid JSON: " + e.what());
+    }
+}
 
 }  // namespace f15::aircraft

@@ -142,17 +142,7 @@ RunSpec parse_run(const json& doc, const std::string& source) {
 }
 
 RunSpec read_run_file(const std::filesystem::path& path) {
-    std::ifstream in(path);
-    if (!in) throw RunFileError(path.string() + ": cannot be opened");
-    std::stringstream buf;
-    buf << in.rdbuf();
-    json doc;
-    try {
-        doc = json::parse(buf.str());
-    } catch (const json::exception& e) {
-        throw RunFileError(path.string() + ": not valid JSON: " + e.what());
-    }
-    return parse_run(doc, path.string());
+    return parse_run(read_json_file(path), path.string());
 }
 
 }  // namespace f15::aircraft

@@ -124,17 +124,7 @@ SimulationSpec parse_simulation(const json& doc, const std::string& source) {
 }
 
 SimulationSpec read_simulation_file(const std::filesystem::path& path) {
-    std::ifstream in(path);
-    if (!in) throw RunFileError(path.string() + ": cannot be opened");
-    std::stringstream buf;
-    buf << in.rdbuf();
-    json doc;
-    try {
-        doc = json::parse(buf.str());
-    } catch (const json::exception& e) {
-        throw RunFileError(path.string() + ": not valid JSON: " + e.what());
-    }
-    return parse_simulation(doc, path.string());
+    return parse_simulation(read_json_file(path), path.string());
 }
 
 SimulationResult simulate(const SimulationSpec& spec) {

@@ -31,14 +31,6 @@ constexpr double kLyapunovTolerance = 1e-5;
 // integrator tolerances 1e-6 and 1e-11; 1e-4 s.
 constexpr double kEventTolerance = 1e-4;
 
-std::vector<std::string> names_in(const fs::path& dir) {
-    std::vector<std::string> n;
-    for (const auto& e : fs::directory_iterator(dir))
-        if (e.path().extension() == ".json") n.push_back(e.path().stem().string());
-    std::sort(n.begin(), n.end());
-    return n;
-}
-
 json vec(const Eigen::VectorXd& v) {
     json a = json::array();
     for (int i = 0; i < v.size(); ++i) a.push_back(v[i]);
@@ -57,7 +49,7 @@ std::map<std::string, std::vector<std::string>> claims_by_run(const json& claims
 
 json compute_baselines() {
     json eq = json::object(), sims = json::object();
-    for (const auto& name : names_in(fs::path(repository_root()) / "checks/f15/runs")) {
+    for (const auto& name : thesis_run_names()) {
         // A run that fails under a model edit (its start no longer converges) is recorded as such.
         const aircraft::RunResult* rp = nullptr;
         try {
@@ -82,7 +74,7 @@ json compute_baselines() {
             }
         eq[name] = {{"branches", r.branches.size()}, {"special_points", pts}};
     }
-    for (const auto& name : names_in(fs::path(repository_root()) / "checks/f15/simulations")) {
+    for (const auto& name : thesis_simulation_names()) {
         const aircraft::SimulationResult* rp = nullptr;
         try {
             rp = &thesis_simulation(name);

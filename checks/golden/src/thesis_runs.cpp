@@ -1,5 +1,7 @@
 #include "f15/golden/thesis_runs.hpp"
 
+#include <algorithm>
+#include <filesystem>
 #include <limits>
 
 #include "f15/aircraft/equilibrium_problem.hpp"
@@ -44,6 +46,19 @@ void set_model_edit(ModelEdit apply, std::string label) {
 }
 const std::string& model_edit_label() { return edit().label; }
 const ModelEdit& model_edit() { return edit().apply; }
+
+namespace {
+std::vector<std::string> json_names(const std::string& dir) {
+    std::vector<std::string> n;
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+        if (e.path().extension() == ".json") n.push_back(e.path().stem().string());
+    std::sort(n.begin(), n.end());
+    return n;
+}
+}  // namespace
+
+std::vector<std::string> thesis_run_names() { return json_names(repository_root() + "/checks/f15/runs"); }
+std::vector<std::string> thesis_simulation_names() { return json_names(repository_root() + "/checks/f15/simulations"); }
 
 const aircraft::RunResult& thesis_run(const std::string& name) {
     auto& cache = run_cache();

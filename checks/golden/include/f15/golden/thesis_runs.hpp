@@ -25,6 +25,10 @@ const ModelEdit& model_edit();
 // The result of checks/f15/runs/NAME.json (computed on first use, then cached).
 const aircraft::RunResult& thesis_run(const std::string& name);
 
+// The names of the thesis's run files and simulation files (sorted).
+std::vector<std::string> thesis_run_names();
+std::vector<std::string> thesis_simulation_names();
+
 // The result of checks/f15/simulations/NAME.json (computed on first use, then cached).
 const aircraft::SimulationResult& thesis_simulation(const std::string& name);
 
