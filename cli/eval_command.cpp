@@ -166,7 +166,7 @@ std::string eval_help_footer() {
            "   \"thrust_input\": \"per_engine\"|\"total_thrust\" (optional), \"overrides\": [{\"ambiguity\": \"A-27\", \"source\": \"seed\"}] (optional)}\n"
            "Output (stdout): {\"f\": [8], \"coefficients\": {CX, CY, CZ, CLM, CMM, CNM}, \"jacobian\": [[8x8]],\n"
            "  \"jacobian_params\": [[8x8]]} per input (Jacobians for the fast form only), 17 significant digits.\n"
-           "Domain: alpha in [-20, 90] deg, |theta| < 89.999 deg, V/1000 > 0, all numbers finite.\n"
+           "Domain: alpha in [-20, 90] deg, |theta| < 89.999 deg, 0.001 <= V/1000 <= 10, all numbers finite.\n"
            "Exit status: 0 on success, 2 on bad input (one line on stderr, nothing on stdout).";
 }
 

@@ -106,7 +106,7 @@ TEST_CASE("eval rejects bad input with the field and the allowed range", "[cli][
     const std::vector<Case> cases = {
         {with_state("[90.5, 0, 0, 0, 0, 0, 0, 0.3]"), "state[0] (alpha) = 90.5 is outside the model: allowed -20 <= alpha <= 90 deg"},
         {with_state("[-20.5, 0, 0, 0, 0, 0, 0, 0.3]"), "state[0] (alpha)"},
-        {with_state("[10, 0, 0, 0, 0, 0, 0, 0]"), "state[7] (V/1000) = 0 is outside the model: allowed V/1000 > 0"},
+        {with_state("[10, 0, 0, 0, 0, 0, 0, 0]"), "state[7] (V/1000) = 0 is outside the model: allowed 0.001 <= V/1000 <= 10 (1 to 10,000 ft/s)"},
         {with_state("[10, 0, 0, 0, 0, 0, 0, -0.2]"), "state[7] (V/1000)"},
         {with_state("[10, 0, 0, 0, 0, 90, 0, 0.3]"), "state[5] (theta) = 90"},
         {with_state("[10, 0, 0, 0, 0, -90, 0, 0.3]"), "state[5] (theta)"},

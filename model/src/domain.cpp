@@ -31,8 +31,8 @@ void check_state(const StateVector& u, const std::string& where) {
     if (std::abs(u[kThetaDeg]) >= kThetaLimitDeg) {
         throw DomainError(label(where, kThetaDeg, "theta"), u[kThetaDeg], "|theta| < 89.999 deg (tan theta)");
     }
-    if (!(u[kSpeedKfps] > 0.0)) {
-        throw DomainError(label(where, kSpeedKfps, "V/1000"), u[kSpeedKfps], "V/1000 > 0");
+    if (!(u[kSpeedKfps] >= kSpeedMinKfps && u[kSpeedKfps] <= kSpeedMaxKfps)) {
+        throw DomainError(label(where, kSpeedKfps, "V/1000"), u[kSpeedKfps], "0.001 <= V/1000 <= 10 (1 to 10,000 ft/s)");
     }
 }
 

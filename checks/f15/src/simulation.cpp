@@ -28,7 +28,7 @@ model::StateVector to_vector(const State& s) { return model::StateVector(s.data(
 std::string domain_violation(const State& s) {
     if (!(s[model::kAlphaDeg] >= model::kAlphaMinDeg && s[model::kAlphaDeg] <= model::kAlphaMaxDeg)) return "alpha left [-20, 90] deg";
     if (!(std::abs(s[model::kThetaDeg]) < model::kThetaLimitDeg)) return "|theta| reached 89.999 deg";
-    if (!(s[model::kSpeedKfps] > 0.0)) return "V reached 0";
+    if (!(s[model::kSpeedKfps] >= model::kSpeedMinKfps && s[model::kSpeedKfps] <= model::kSpeedMaxKfps)) return "V left [1, 10,000] ft/s";
     for (double v : s)
         if (!std::isfinite(v)) return "the state is not finite";
     return {};

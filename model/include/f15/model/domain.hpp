@@ -27,8 +27,14 @@ inline constexpr double kAlphaMaxDeg = 90.0;
 // |theta| below 90 deg (F(7) divides by cos theta); the margin keeps tan(theta) finite.
 inline constexpr double kThetaLimitDeg = 89.999;
 
-// Throws DomainError for a non-finite entry, alpha outside [-20, 90] deg, |theta| >= 90 deg or
-// V <= 0. `where` prefixes the field name (e.g. "state" gives "state[0] (alpha)").
+// Speed bounds. The equations divide by V and square it: below 1 ft/s the gravity terms G/V
+// overflow any step (the fuzzer found 1e-160 ft/s accepted under a plain V > 0), and above
+// 10,000 ft/s nothing is flight. The thesis's lowest equilibria are near 13 ft/s (T1 at alpha 90).
+inline constexpr double kSpeedMinKfps = 0.001;
+inline constexpr double kSpeedMaxKfps = 10.0;
+
+// Throws DomainError for a non-finite entry, alpha outside [-20, 90] deg, |theta| >= 89.999 deg or
+// V outside [1, 10,000] ft/s. `where` prefixes the field name (e.g. "state" gives "state[0] (alpha)").
 void check_state(const StateVector& u, const std::string& where = "state");
 void check_params(const ParamVector& p, const std::string& where = "params");
 

@@ -15,7 +15,7 @@ public:
     engine::Vector f(const engine::Vector& u, double lambda) const override;
     void jacobians(const engine::Vector& u, double lambda, engine::Vector& f, engine::Matrix& fu,
                    engine::Vector& flambda) const override;
-    // alpha outside [-20, 90] deg (the curve fits' data), |theta| >= 89.999 deg, V <= 0.
+    // alpha outside [-20, 90] deg (the curve fits' data), |theta| >= 89.999 deg, V outside [1, 10,000] ft/s.
     std::optional<std::string> outside_domain(const engine::Vector& u, double lambda) const override;
     // Bit i set when the state is above breakpoint i (alpha breakpoints of the fits, beta bands).
     std::uint64_t smooth_piece(const engine::Vector& u, double lambda) const override;

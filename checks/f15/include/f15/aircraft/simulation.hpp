@@ -18,7 +18,7 @@
 // "spin_direction_change" (a spin - alpha above 45 deg, |r| above 0.5 rad/s - the other way from
 // the last one), "limit_cycle" (three
 // successive alpha maxima within 1 % of each other: the amplitude has settled), "domain_exit"
-// (the run stops: alpha leaves [-20, 90] deg, |theta| reaches 89.999 deg or V <= 0), "end".
+// (the run stops: alpha leaves [-20, 90] deg, |theta| reaches 89.999 deg or V leaves [1, 10,000] ft/s), "end".
 #include <filesystem>
 #include <nlohmann/json_fwd.hpp>
 #include <string>
