@@ -332,9 +332,9 @@ def gen_fast(fams, spec):
             vbody.append("return std::numeric_limits<double>::quiet_NaN();")
             dbody.append("for (int i = 0; i < %d; ++i) d[i] = std::numeric_limits<double>::quiet_NaN();" % len(variables))
             dbody.append("return std::numeric_limits<double>::quiet_NaN();")
-        defs.append(f"inline double {name}([[maybe_unused]] const double* E, {args}) {{")
+        defs.append(f"F15_FAMILY double {name}([[maybe_unused]] const double* E, {args}) {{")
         defs += ["    " + l for l in vbody] + ["}\n"]
-        defs.append(f"inline double {name}_d([[maybe_unused]] const double* E, {args}, double* d) {{")
+        defs.append(f"F15_FAMILY double {name}_d([[maybe_unused]] const double* E, {args}, double* d) {{")
         defs += ["    " + l for l in dbody] + ["}\n"]
 
     # Numeric rejected candidates of the ambiguity table that replace exactly one tagged literal.
@@ -394,9 +394,23 @@ def gen_fast(fams, spec):
            "// generated_slots.hpp), so double Horner keeps full precision. Piece tests are the",
            "// listing's, rewritten so that the double comparison equals the exact decimal one.",
            "#include <limits>\n",
+           "// Inlined into the assembly: measured, it makes the fast RHS about 25 % faster (GCC would",
+           "// otherwise call the larger families). GCC warns that functions whose address is taken might",
+           "// not be inlinable; they are, so the warning is silenced for this header.",
+           "#if defined(__GNUC__) && !defined(__clang__)",
+           "#pragma GCC diagnostic push",
+           "#pragma GCC diagnostic ignored \"-Wattributes\"",
+           "#define F15_FAMILY inline __attribute__((always_inline))",
+           "#else",
+           "#define F15_FAMILY inline",
+           "#endif\n",
            "namespace f15::model::generated {\n"]
     hpp += defs
-    hpp.append("}  // namespace f15::model::generated")
+    hpp.append("}  // namespace f15::model::generated\n")
+    hpp.append("#undef F15_FAMILY")
+    hpp.append("#if defined(__GNUC__) && !defined(__clang__)")
+    hpp.append("#pragma GCC diagnostic pop")
+    hpp.append("#endif")
 
     cpp = [HEADER, '#include "f15/model/generated_slots.hpp"\n',
            "namespace f15::model::generated {\n",

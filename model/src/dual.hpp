@@ -1,17 +1,9 @@
 #pragma once
-// Forward-mode dual number over N inputs. The fast form's Jacobian uses two small ones: over
-// alpha, beta and the three control surfaces for the aerodynamic coefficients, and over V, both
-// engines, both vector angles and total thrust for the thrust coefficients; the coefficient
-// families supply exact partials of their own, so no dual ever runs through a polynomial.
+// Forward-mode dual number over N inputs. The fast form's Jacobian uses one for the thrust
+// coefficients (over V, both engines, both vector angles and total thrust); the aerodynamic
+// gradients are chained by hand from the families' exact partials (aero_coeff_gradient).
 #include <Eigen/Core>
 #include <cmath>
-
-// The dual's operators are tiny and run in the hottest loop; GCC otherwise leaves them as calls.
-#if defined(__GNUC__)
-#define inline __attribute__((always_inline))
-#else
-#define inline
-#endif
 
 namespace f15::model::detail {
 

@@ -1,8 +1,8 @@
-// The fast form. The coefficient assembly is templated: with T = double it gives the plain
-// right-hand side; with small dual numbers it gives the coefficients' exact gradients (the
-// families' own partials are folded in by `family`, so no dual runs through a polynomial). The
-// Jacobian of the equations of motion is then written out by hand (eom_jacobian) and chained:
-// J = dF/dU|_C + dF/dC dC/d(U, PAR).
+// The fast form. The right-hand side: the aerodynamic coefficients (aero_coeff), the thrust
+// coefficients (thrust_coeff) and the equations of motion (funx). The Jacobian: the aerodynamic
+// gradients chained by hand from the families' exact partials (aero_coeff_gradient), the thrust
+// gradients by a small dual number, and the equations of motion differentiated by hand
+// (funx_with_jacobian): J = dF/dU|_C + dF/dC dC/d(U, PAR).
 #include "f15/model/fast_model.hpp"
 
 #include <array>

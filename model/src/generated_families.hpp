@@ -9,9 +9,20 @@
 // listing's, rewritten so that the double comparison equals the exact decimal one.
 #include <limits>
 
+// Inlined into the assembly: measured, it makes the fast RHS about 25 % faster (GCC would
+// otherwise call the larger families). GCC warns that functions whose address is taken might
+// not be inlinable; they are, so the warning is silenced for this header.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wattributes"
+#define F15_FAMILY inline __attribute__((always_inline))
+#else
+#define F15_FAMILY inline
+#endif
+
 namespace f15::model::generated {
 
-inline double CFZ1([[maybe_unused]] const double* E, double RAL, double DELESR) {
+F15_FAMILY double CFZ1([[maybe_unused]] const double* E, double RAL, double DELESR) {
     [[maybe_unused]] const double x = RAL - (0.610865);
     const double h0 = E[0] + x*(E[1] + x*(E[2] + x*(E[3] + x*(E[4]))));
     const double h1 = E[5];
@@ -19,7 +30,7 @@ inline double CFZ1([[maybe_unused]] const double* E, double RAL, double DELESR) 
     return h0 + h1*DELESR + h2*DELESR*DELESR;
 }
 
-inline double CFZ1_d([[maybe_unused]] const double* E, double RAL, double DELESR, double* d) {
+F15_FAMILY double CFZ1_d([[maybe_unused]] const double* E, double RAL, double DELESR, double* d) {
     [[maybe_unused]] const double x = RAL - (0.610865);
     const double h0 = E[0] + x*(E[1] + x*(E[2] + x*(E[3] + x*(E[4]))));
     const double dh0 = E[1] + x*(2.0*E[2] + x*(3.0*E[3] + x*(4.0*E[4])));
@@ -30,13 +41,13 @@ inline double CFZ1_d([[maybe_unused]] const double* E, double RAL, double DELESR
     return h0 + h1*DELESR + h2*DELESR*DELESR;
 }
 
-inline double CFX1([[maybe_unused]] const double* E, double CL) {
+F15_FAMILY double CFX1([[maybe_unused]] const double* E, double CL) {
     [[maybe_unused]] const double x = CL - (0.01);
     const double h0 = E[7] + x*(E[8] + x*(E[9] + x*(E[10] + x*(E[11]))));
     return h0;
 }
 
-inline double CFX1_d([[maybe_unused]] const double* E, double CL, double* d) {
+F15_FAMILY double CFX1_d([[maybe_unused]] const double* E, double CL, double* d) {
     [[maybe_unused]] const double x = CL - (0.01);
     const double h0 = E[7] + x*(E[8] + x*(E[9] + x*(E[10] + x*(E[11]))));
     const double dh0 = E[8] + x*(2.0*E[9] + x*(3.0*E[10] + x*(4.0*E[11])));
@@ -44,7 +55,7 @@ inline double CFX1_d([[maybe_unused]] const double* E, double CL, double* d) {
     return h0;
 }
 
-inline double CFX2([[maybe_unused]] const double* E, double RAL, double DELESR) {
+F15_FAMILY double CFX2([[maybe_unused]] const double* E, double RAL, double DELESR) {
     [[maybe_unused]] const double x = RAL - (0.610865);
     const double h0 = E[12] + x*(E[13] + x*(E[14] + x*(E[15] + x*(E[16]))));
     const double h1 = E[17];
@@ -52,7 +63,7 @@ inline double CFX2([[maybe_unused]] const double* E, double RAL, double DELESR) 
     return h0 + h1*DELESR + h2*DELESR*DELESR;
 }
 
-inline double CFX2_d([[maybe_unused]] const double* E, double RAL, double DELESR, double* d) {
+F15_FAMILY double CFX2_d([[maybe_unused]] const double* E, double RAL, double DELESR, double* d) {
     [[maybe_unused]] const double x = RAL - (0.610865);
     const double h0 = E[12] + x*(E[13] + x*(E[14] + x*(E[15] + x*(E[16]))));
     const double dh0 = E[13] + x*(2.0*E[14] + x*(3.0*E[15] + x*(4.0*E[16])));
@@ -63,7 +74,7 @@ inline double CFX2_d([[maybe_unused]] const double* E, double RAL, double DELESR
     return h0 + h1*DELESR + h2*DELESR*DELESR;
 }
 
-inline double CFY1([[maybe_unused]] const double* E, double RAL, double RABET, double DELESR) {
+F15_FAMILY double CFY1([[maybe_unused]] const double* E, double RAL, double RABET, double DELESR) {
     [[maybe_unused]] const double x = RAL - (0.610865);
     const double h0 = E[19] + x*(E[20] + x*(E[21] + x*(E[22] + x*(E[23] + x*(E[24] + x*(E[25]))))));
     const double h1 = E[26] + x*(E[27]);
@@ -73,7 +84,7 @@ inline double CFY1([[maybe_unused]] const double* E, double RAL, double RABET, d
     return h0 + h1*DELESR + h2*RABET + h3*RABET*DELESR + h4*RABET*RABET;
 }
 
-inline double CFY1_d([[maybe_unused]] const double* E, double RAL, double RABET, double DELESR, double* d) {
+F15_FAMILY double CFY1_d([[maybe_unused]] const double* E, double RAL, double RABET, double DELESR, double* d) {
     [[maybe_unused]] const double x = RAL - (0.610865);
     const double h0 = E[19] + x*(E[20] + x*(E[21] + x*(E[22] + x*(E[23] + x*(E[24] + x*(E[25]))))));
     const double dh0 = E[20] + x*(2.0*E[21] + x*(3.0*E[22] + x*(4.0*E[23] + x*(5.0*E[24] + x*(6.0*E[25])))));
@@ -89,7 +100,7 @@ inline double CFY1_d([[maybe_unused]] const double* E, double RAL, double RABET,
     return h0 + h1*DELESR + h2*RABET + h3*RABET*DELESR + h4*RABET*RABET;
 }
 
-inline double CFYP([[maybe_unused]] const double* E, double RAL) {
+F15_FAMILY double CFYP([[maybe_unused]] const double* E, double RAL) {
     if ((RAL <= 0.52359998)) {  // listing: RAL .LT. .52359998
         [[maybe_unused]] const double x = RAL - (0.087267);
         const double h0 = E[32] + x*(E[33] + x*(E[34] + x*(E[35] + x*(E[36] + x*(E[37] + x*(E[38] + x*(E[39] + x*(E[40] + x*(E[41])))))))));
@@ -108,7 +119,7 @@ inline double CFYP([[maybe_unused]] const double* E, double RAL) {
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CFYP_d([[maybe_unused]] const double* E, double RAL, double* d) {
+F15_FAMILY double CFYP_d([[maybe_unused]] const double* E, double RAL, double* d) {
     if ((RAL <= 0.52359998)) {
         [[maybe_unused]] const double x = RAL - (0.087267);
         const double h0 = E[32] + x*(E[33] + x*(E[34] + x*(E[35] + x*(E[36] + x*(E[37] + x*(E[38] + x*(E[39] + x*(E[40] + x*(E[41])))))))));
@@ -133,7 +144,7 @@ inline double CFYP_d([[maybe_unused]] const double* E, double RAL, double* d) {
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CFYR([[maybe_unused]] const double* E, double RAL) {
+F15_FAMILY double CFYR([[maybe_unused]] const double* E, double RAL) {
     if ((RAL < -0.06981)) {  // listing: RAL .LT. -0.06981
         [[maybe_unused]] const double x = RAL - (-0.209438);
         const double h0 = E[47];
@@ -162,7 +173,7 @@ inline double CFYR([[maybe_unused]] const double* E, double RAL) {
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CFYR_d([[maybe_unused]] const double* E, double RAL, double* d) {
+F15_FAMILY double CFYR_d([[maybe_unused]] const double* E, double RAL, double* d) {
     if ((RAL < -0.06981)) {
         [[maybe_unused]] const double x = RAL - (-0.209438);
         const double h0 = E[47];
@@ -200,7 +211,7 @@ inline double CFYR_d([[maybe_unused]] const double* E, double RAL, double* d) {
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CYDAD([[maybe_unused]] const double* E, double RAL) {
+F15_FAMILY double CYDAD([[maybe_unused]] const double* E, double RAL) {
     if ((RAL <= 0.55851)) {  // listing: RAL .LT. 0.55851
         [[maybe_unused]] const double x = RAL - (0.104722);
         const double h0 = E[65] + x*(E[66] + x*(E[67] + x*(E[68] + x*(E[69] + x*(E[70] + x*(E[71] + x*(E[72] + x*(E[73]))))))));
@@ -219,7 +230,7 @@ inline double CYDAD([[maybe_unused]] const double* E, double RAL) {
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CYDAD_d([[maybe_unused]] const double* E, double RAL, double* d) {
+F15_FAMILY double CYDAD_d([[maybe_unused]] const double* E, double RAL, double* d) {
     if ((RAL <= 0.55851)) {
         [[maybe_unused]] const double x = RAL - (0.104722);
         const double h0 = E[65] + x*(E[66] + x*(E[67] + x*(E[68] + x*(E[69] + x*(E[70] + x*(E[71] + x*(E[72] + x*(E[73]))))))));
@@ -245,7 +256,7 @@ inline double CYDAD_d([[maybe_unused]] const double* E, double RAL, double* d) {
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CYDRD([[maybe_unused]] const double* E, double RAL, double RARUD) {
+F15_FAMILY double CYDRD([[maybe_unused]] const double* E, double RAL, double RARUD) {
     [[maybe_unused]] const double x = RAL - (0.610865);
     const double h0 = E[88] + x*(E[89] + x*(E[90] + x*(E[91] + x*(E[92] + x*(E[93] + x*(E[94] + x*(E[95])))))));
     const double h1 = E[96] + x*(E[97]);
@@ -254,7 +265,7 @@ inline double CYDRD([[maybe_unused]] const double* E, double RAL, double RARUD) 
     return h0 + h1*RARUD + h2*RARUD*RARUD + h3*RARUD*RARUD*RARUD;
 }
 
-inline double CYDRD_d([[maybe_unused]] const double* E, double RAL, double RARUD, double* d) {
+F15_FAMILY double CYDRD_d([[maybe_unused]] const double* E, double RAL, double RARUD, double* d) {
     [[maybe_unused]] const double x = RAL - (0.610865);
     const double h0 = E[88] + x*(E[89] + x*(E[90] + x*(E[91] + x*(E[92] + x*(E[93] + x*(E[94] + x*(E[95])))))));
     const double dh0 = E[89] + x*(2.0*E[90] + x*(3.0*E[91] + x*(4.0*E[92] + x*(5.0*E[93] + x*(6.0*E[94] + x*(7.0*E[95]))))));
@@ -267,7 +278,7 @@ inline double CYDRD_d([[maybe_unused]] const double* E, double RAL, double RARUD
     return h0 + h1*RARUD + h2*RARUD*RARUD + h3*RARUD*RARUD*RARUD;
 }
 
-inline double CYDTD([[maybe_unused]] const double* E, double RAL, double DELESR) {
+F15_FAMILY double CYDTD([[maybe_unused]] const double* E, double RAL, double DELESR) {
     [[maybe_unused]] const double x = RAL - (0.610865);
     const double h0 = E[100] + x*(E[101] + x*(E[102] + x*(E[103] + x*(E[104] + x*(E[105] + x*(E[106] + x*(E[107] + x*(E[108]))))))));
     const double h1 = E[109] + x*(E[110] + x*(E[111] + x*(E[112])));
@@ -278,7 +289,7 @@ inline double CYDTD([[maybe_unused]] const double* E, double RAL, double DELESR)
     return h0 + h1*DELESR + h2*DELESR*DELESR + h3*DELESR*DELESR*DELESR + h4*DELESR*DELESR*DELESR*DELESR + h5*DELESR*DELESR*DELESR*DELESR*DELESR;
 }
 
-inline double CYDTD_d([[maybe_unused]] const double* E, double RAL, double DELESR, double* d) {
+F15_FAMILY double CYDTD_d([[maybe_unused]] const double* E, double RAL, double DELESR, double* d) {
     [[maybe_unused]] const double x = RAL - (0.610865);
     const double h0 = E[100] + x*(E[101] + x*(E[102] + x*(E[103] + x*(E[104] + x*(E[105] + x*(E[106] + x*(E[107] + x*(E[108]))))))));
     const double dh0 = E[101] + x*(2.0*E[102] + x*(3.0*E[103] + x*(4.0*E[104] + x*(5.0*E[105] + x*(6.0*E[106] + x*(7.0*E[107] + x*(8.0*E[108])))))));
@@ -295,7 +306,7 @@ inline double CYDTD_d([[maybe_unused]] const double* E, double RAL, double DELES
     return h0 + h1*DELESR + h2*DELESR*DELESR + h3*DELESR*DELESR*DELESR + h4*DELESR*DELESR*DELESR*DELESR + h5*DELESR*DELESR*DELESR*DELESR*DELESR;
 }
 
-inline double CML1([[maybe_unused]] const double* E, double RAL, double RABET) {
+F15_FAMILY double CML1([[maybe_unused]] const double* E, double RAL, double RABET) {
     [[maybe_unused]] const double x = RAL - (0.610865);
     const double h0 = E[120] + x*(E[121] + x*(E[122] + x*(E[123] + x*(E[124] + x*(E[125] + x*(E[126] + x*(E[127])))))));
     const double h1 = E[128] + x*(E[129]);
@@ -304,7 +315,7 @@ inline double CML1([[maybe_unused]] const double* E, double RAL, double RABET) {
     return h0 + h1*RABET + h2*RABET*RABET + h3*RABET*RABET*RABET;
 }
 
-inline double CML1_d([[maybe_unused]] const double* E, double RAL, double RABET, double* d) {
+F15_FAMILY double CML1_d([[maybe_unused]] const double* E, double RAL, double RABET, double* d) {
     [[maybe_unused]] const double x = RAL - (0.610865);
     const double h0 = E[120] + x*(E[121] + x*(E[122] + x*(E[123] + x*(E[124] + x*(E[125] + x*(E[126] + x*(E[127])))))));
     const double dh0 = E[121] + x*(2.0*E[122] + x*(3.0*E[123] + x*(4.0*E[124] + x*(5.0*E[125] + x*(6.0*E[126] + x*(7.0*E[127]))))));
@@ -317,7 +328,7 @@ inline double CML1_d([[maybe_unused]] const double* E, double RAL, double RABET,
     return h0 + h1*RABET + h2*RABET*RABET + h3*RABET*RABET*RABET;
 }
 
-inline double CMLP([[maybe_unused]] const double* E, double RAL) {
+F15_FAMILY double CMLP([[maybe_unused]] const double* E, double RAL) {
     if ((RAL <= 0.29671)) {  // listing: RAL .LT. 0.29671
         [[maybe_unused]] const double x = RAL - (-0.026178);
         const double h0 = E[132] + x*(E[133] + x*(E[134] + x*(E[135] + x*(E[136] + x*(E[137] + x*(E[138] + x*(E[139] + x*(E[140]))))))));
@@ -336,7 +347,7 @@ inline double CMLP([[maybe_unused]] const double* E, double RAL) {
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CMLP_d([[maybe_unused]] const double* E, double RAL, double* d) {
+F15_FAMILY double CMLP_d([[maybe_unused]] const double* E, double RAL, double* d) {
     if ((RAL <= 0.29671)) {
         [[maybe_unused]] const double x = RAL - (-0.026178);
         const double h0 = E[132] + x*(E[133] + x*(E[134] + x*(E[135] + x*(E[136] + x*(E[137] + x*(E[138] + x*(E[139] + x*(E[140]))))))));
@@ -362,7 +373,7 @@ inline double CMLP_d([[maybe_unused]] const double* E, double RAL, double* d) {
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CMLR([[maybe_unused]] const double* E, double RAL) {
+F15_FAMILY double CMLR([[maybe_unused]] const double* E, double RAL) {
     if ((RAL <= 0.7854)) {  // listing: RAL .LT. 0.7854
         [[maybe_unused]] const double x = RAL - (0.218167);
         const double h0 = E[151] + x*(E[152] + x*(E[153] + x*(E[154] + x*(E[155] + x*(E[156] + x*(E[157] + x*(E[158] + x*(E[159]))))))));
@@ -381,7 +392,7 @@ inline double CMLR([[maybe_unused]] const double* E, double RAL) {
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CMLR_d([[maybe_unused]] const double* E, double RAL, double* d) {
+F15_FAMILY double CMLR_d([[maybe_unused]] const double* E, double RAL, double* d) {
     if ((RAL <= 0.7854)) {
         [[maybe_unused]] const double x = RAL - (0.218167);
         const double h0 = E[151] + x*(E[152] + x*(E[153] + x*(E[154] + x*(E[155] + x*(E[156] + x*(E[157] + x*(E[158] + x*(E[159]))))))));
@@ -407,14 +418,14 @@ inline double CMLR_d([[maybe_unused]] const double* E, double RAL, double* d) {
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CLDAD([[maybe_unused]] const double* E, double RAL, double DELESR) {
+F15_FAMILY double CLDAD([[maybe_unused]] const double* E, double RAL, double DELESR) {
     [[maybe_unused]] const double x = RAL - (0.610865);
     const double h0 = E[174] + x*(E[175] + x*(E[176] + x*(E[177] + x*(E[178] + x*(E[179] + x*(E[180] + x*(E[181])))))));
     const double h1 = E[182] + x*(E[183]);
     return h0 + h1*DELESR;
 }
 
-inline double CLDAD_d([[maybe_unused]] const double* E, double RAL, double DELESR, double* d) {
+F15_FAMILY double CLDAD_d([[maybe_unused]] const double* E, double RAL, double DELESR, double* d) {
     [[maybe_unused]] const double x = RAL - (0.610865);
     const double h0 = E[174] + x*(E[175] + x*(E[176] + x*(E[177] + x*(E[178] + x*(E[179] + x*(E[180] + x*(E[181])))))));
     const double dh0 = E[175] + x*(2.0*E[176] + x*(3.0*E[177] + x*(4.0*E[178] + x*(5.0*E[179] + x*(6.0*E[180] + x*(7.0*E[181]))))));
@@ -425,7 +436,7 @@ inline double CLDAD_d([[maybe_unused]] const double* E, double RAL, double DELES
     return h0 + h1*DELESR;
 }
 
-inline double CLDRD([[maybe_unused]] const double* E, double RAL, double RARUD) {
+F15_FAMILY double CLDRD([[maybe_unused]] const double* E, double RAL, double RARUD) {
     [[maybe_unused]] const double x = RAL - (0.610865);
     const double h0 = E[184] + x*(E[185] + x*(E[186] + x*(E[187] + x*(E[188] + x*(E[189] + x*(E[190] + x*(E[191])))))));
     const double h1 = E[192] + x*(E[193]);
@@ -434,7 +445,7 @@ inline double CLDRD([[maybe_unused]] const double* E, double RAL, double RARUD) 
     return h0 + h1*RARUD + h2*RARUD*RARUD + h3*RARUD*RARUD*RARUD;
 }
 
-inline double CLDRD_d([[maybe_unused]] const double* E, double RAL, double RARUD, double* d) {
+F15_FAMILY double CLDRD_d([[maybe_unused]] const double* E, double RAL, double RARUD, double* d) {
     [[maybe_unused]] const double x = RAL - (0.610865);
     const double h0 = E[184] + x*(E[185] + x*(E[186] + x*(E[187] + x*(E[188] + x*(E[189] + x*(E[190] + x*(E[191])))))));
     const double dh0 = E[185] + x*(2.0*E[186] + x*(3.0*E[187] + x*(4.0*E[188] + x*(5.0*E[189] + x*(6.0*E[190] + x*(7.0*E[191]))))));
@@ -447,7 +458,7 @@ inline double CLDRD_d([[maybe_unused]] const double* E, double RAL, double RARUD
     return h0 + h1*RARUD + h2*RARUD*RARUD + h3*RARUD*RARUD*RARUD;
 }
 
-inline double CLDTD([[maybe_unused]] const double* E, double RAL, double DELESR) {
+F15_FAMILY double CLDTD([[maybe_unused]] const double* E, double RAL, double DELESR) {
     [[maybe_unused]] const double x = RAL - (0.610865);
     const double h0 = E[196] + x*(E[197] + x*(E[198] + x*(E[199] + x*(E[200] + x*(E[201] + x*(E[202] + x*(E[203] + x*(E[204]))))))));
     const double h1 = E[205] + x*(E[206] + x*(E[207] + x*(E[208])));
@@ -458,7 +469,7 @@ inline double CLDTD([[maybe_unused]] const double* E, double RAL, double DELESR)
     return h0 + h1*DELESR + h2*DELESR*DELESR + h3*DELESR*DELESR*DELESR + h4*DELESR*DELESR*DELESR*DELESR + h5*DELESR*DELESR*DELESR*DELESR*DELESR;
 }
 
-inline double CLDTD_d([[maybe_unused]] const double* E, double RAL, double DELESR, double* d) {
+F15_FAMILY double CLDTD_d([[maybe_unused]] const double* E, double RAL, double DELESR, double* d) {
     [[maybe_unused]] const double x = RAL - (0.610865);
     const double h0 = E[196] + x*(E[197] + x*(E[198] + x*(E[199] + x*(E[200] + x*(E[201] + x*(E[202] + x*(E[203] + x*(E[204]))))))));
     const double dh0 = E[197] + x*(2.0*E[198] + x*(3.0*E[199] + x*(4.0*E[200] + x*(5.0*E[201] + x*(6.0*E[202] + x*(7.0*E[203] + x*(8.0*E[204])))))));
@@ -475,7 +486,7 @@ inline double CLDTD_d([[maybe_unused]] const double* E, double RAL, double DELES
     return h0 + h1*DELESR + h2*DELESR*DELESR + h3*DELESR*DELESR*DELESR + h4*DELESR*DELESR*DELESR*DELESR + h5*DELESR*DELESR*DELESR*DELESR*DELESR;
 }
 
-inline double DCLB([[maybe_unused]] const double* E, double RAL) {
+F15_FAMILY double DCLB([[maybe_unused]] const double* E, double RAL) {
     if ((RAL < 0.0)) {  // listing: RAL .LT. 0.0
         [[maybe_unused]] const double x = RAL - (-0.174533);
         const double h0 = E[216];
@@ -494,7 +505,7 @@ inline double DCLB([[maybe_unused]] const double* E, double RAL) {
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double DCLB_d([[maybe_unused]] const double* E, double RAL, double* d) {
+F15_FAMILY double DCLB_d([[maybe_unused]] const double* E, double RAL, double* d) {
     if ((RAL < 0.0)) {
         [[maybe_unused]] const double x = RAL - (-0.174533);
         const double h0 = E[216];
@@ -518,7 +529,7 @@ inline double DCLB_d([[maybe_unused]] const double* E, double RAL, double* d) {
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CMM1([[maybe_unused]] const double* E, double RAL, double DELESR) {
+F15_FAMILY double CMM1([[maybe_unused]] const double* E, double RAL, double DELESR) {
     [[maybe_unused]] const double x = RAL - (0.610865);
     const double h0 = E[222] + x*(E[223] + x*(E[224] + x*(E[225] + x*(E[226] + x*(E[227] + x*(E[228] + x*(E[229])))))));
     const double h1 = E[230] + x*(E[231]);
@@ -527,7 +538,7 @@ inline double CMM1([[maybe_unused]] const double* E, double RAL, double DELESR) 
     return h0 + h1*DELESR + h2*DELESR*DELESR + h3*DELESR*DELESR*DELESR;
 }
 
-inline double CMM1_d([[maybe_unused]] const double* E, double RAL, double DELESR, double* d) {
+F15_FAMILY double CMM1_d([[maybe_unused]] const double* E, double RAL, double DELESR, double* d) {
     [[maybe_unused]] const double x = RAL - (0.610865);
     const double h0 = E[222] + x*(E[223] + x*(E[224] + x*(E[225] + x*(E[226] + x*(E[227] + x*(E[228] + x*(E[229])))))));
     const double dh0 = E[223] + x*(2.0*E[224] + x*(3.0*E[225] + x*(4.0*E[226] + x*(5.0*E[227] + x*(6.0*E[228] + x*(7.0*E[229]))))));
@@ -540,7 +551,7 @@ inline double CMM1_d([[maybe_unused]] const double* E, double RAL, double DELESR
     return h0 + h1*DELESR + h2*DELESR*DELESR + h3*DELESR*DELESR*DELESR;
 }
 
-inline double CMMQ_OLD([[maybe_unused]] const double* E, double RAL) {
+F15_FAMILY double CMMQ_OLD([[maybe_unused]] const double* E, double RAL) {
     if ((RAL < 0.25307)) {  // listing: RAL .LE. 0.25307
         [[maybe_unused]] const double x = RAL - (-0.047998);
         const double h0 = E[234] + x*(E[235] + x*(E[236] + x*(E[237] + x*(E[238] + x*(E[239] + x*(E[240] + x*(E[241] + x*(E[242] + x*(E[243])))))))));
@@ -559,7 +570,7 @@ inline double CMMQ_OLD([[maybe_unused]] const double* E, double RAL) {
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CMMQ_OLD_d([[maybe_unused]] const double* E, double RAL, double* d) {
+F15_FAMILY double CMMQ_OLD_d([[maybe_unused]] const double* E, double RAL, double* d) {
     if ((RAL < 0.25307)) {
         [[maybe_unused]] const double x = RAL - (-0.047998);
         const double h0 = E[234] + x*(E[235] + x*(E[236] + x*(E[237] + x*(E[238] + x*(E[239] + x*(E[240] + x*(E[241] + x*(E[242] + x*(E[243])))))))));
@@ -585,7 +596,7 @@ inline double CMMQ_OLD_d([[maybe_unused]] const double* E, double RAL, double* d
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CMN1([[maybe_unused]] const double* E, double RAL, double RABET, double DELESR) {
+F15_FAMILY double CMN1([[maybe_unused]] const double* E, double RAL, double RABET, double DELESR) {
     [[maybe_unused]] const double x = RAL - (0.610865);
     const double h0 = E[255] + x*(E[256] + x*(E[257] + x*(E[258] + x*(E[259] + x*(E[260] + x*(E[261] + x*(E[262] + x*(E[263] + x*(E[264])))))))));
     const double h1 = E[265] + x*(E[266]);
@@ -597,7 +608,7 @@ inline double CMN1([[maybe_unused]] const double* E, double RAL, double RABET, d
     return h0 + h1*DELESR + h2*DELESR*DELESR + h3*RABET + h4*RABET*DELESR + h5*RABET*RABET + h6*RABET*RABET*RABET;
 }
 
-inline double CMN1_d([[maybe_unused]] const double* E, double RAL, double RABET, double DELESR, double* d) {
+F15_FAMILY double CMN1_d([[maybe_unused]] const double* E, double RAL, double RABET, double DELESR, double* d) {
     [[maybe_unused]] const double x = RAL - (0.610865);
     const double h0 = E[255] + x*(E[256] + x*(E[257] + x*(E[258] + x*(E[259] + x*(E[260] + x*(E[261] + x*(E[262] + x*(E[263] + x*(E[264])))))))));
     const double dh0 = E[256] + x*(2.0*E[257] + x*(3.0*E[258] + x*(4.0*E[259] + x*(5.0*E[260] + x*(6.0*E[261] + x*(7.0*E[262] + x*(8.0*E[263] + x*(9.0*E[264]))))))));
@@ -618,7 +629,7 @@ inline double CMN1_d([[maybe_unused]] const double* E, double RAL, double RABET,
     return h0 + h1*DELESR + h2*DELESR*DELESR + h3*RABET + h4*RABET*DELESR + h5*RABET*RABET + h6*RABET*RABET*RABET;
 }
 
-inline double CNDRD([[maybe_unused]] const double* E, double RAL, double RBETA, double RARUD, double DELESR) {
+F15_FAMILY double CNDRD([[maybe_unused]] const double* E, double RAL, double RBETA, double RARUD, double DELESR) {
     [[maybe_unused]] const double x = RAL - (0.610865);
     const double h0 = E[279] + x*(E[280] + x*(E[281] + x*(E[282] + x*(E[283] + x*(E[284] + x*(E[285] + x*(E[286] + x*(E[287]))))))));
     const double h1 = E[288] + x*(E[289]);
@@ -634,7 +645,7 @@ inline double CNDRD([[maybe_unused]] const double* E, double RAL, double RBETA, 
     return h0 + h1*DELESR + h2*RARUD + h3*RARUD*DELESR + h4*RARUD*RARUD + h5*RARUD*RARUD*RARUD + h6*RBETA + h7*RBETA*DELESR + h8*RBETA*RARUD + h9*RBETA*RBETA + h10*RBETA*RBETA*RBETA;
 }
 
-inline double CNDRD_d([[maybe_unused]] const double* E, double RAL, double RBETA, double RARUD, double DELESR, double* d) {
+F15_FAMILY double CNDRD_d([[maybe_unused]] const double* E, double RAL, double RBETA, double RARUD, double DELESR, double* d) {
     [[maybe_unused]] const double x = RAL - (0.610865);
     const double h0 = E[279] + x*(E[280] + x*(E[281] + x*(E[282] + x*(E[283] + x*(E[284] + x*(E[285] + x*(E[286] + x*(E[287]))))))));
     const double dh0 = E[280] + x*(2.0*E[281] + x*(3.0*E[282] + x*(4.0*E[283] + x*(5.0*E[284] + x*(6.0*E[285] + x*(7.0*E[286] + x*(8.0*E[287])))))));
@@ -659,7 +670,7 @@ inline double CNDRD_d([[maybe_unused]] const double* E, double RAL, double RBETA
     return h0 + h1*DELESR + h2*RARUD + h3*RARUD*DELESR + h4*RARUD*RARUD + h5*RARUD*RARUD*RARUD + h6*RBETA + h7*RBETA*DELESR + h8*RBETA*RARUD + h9*RBETA*RBETA + h10*RBETA*RBETA*RBETA;
 }
 
-inline double CNDAD([[maybe_unused]] const double* E, double RAL, double DAILA) {
+F15_FAMILY double CNDAD([[maybe_unused]] const double* E, double RAL, double DAILA) {
     [[maybe_unused]] const double x = RAL - (0.610865);
     const double h0 = E[302] + x*(E[303] + x*(E[304] + x*(E[305] + x*(E[306] + x*(E[307] + x*(E[308]))))));
     const double h1 = E[309] + x*(E[310]);
@@ -667,7 +678,7 @@ inline double CNDAD([[maybe_unused]] const double* E, double RAL, double DAILA) 
     return h0 + h1*DAILA + h2*DAILA*DAILA*DAILA;
 }
 
-inline double CNDAD_d([[maybe_unused]] const double* E, double RAL, double DAILA, double* d) {
+F15_FAMILY double CNDAD_d([[maybe_unused]] const double* E, double RAL, double DAILA, double* d) {
     [[maybe_unused]] const double x = RAL - (0.610865);
     const double h0 = E[302] + x*(E[303] + x*(E[304] + x*(E[305] + x*(E[306] + x*(E[307] + x*(E[308]))))));
     const double dh0 = E[303] + x*(2.0*E[304] + x*(3.0*E[305] + x*(4.0*E[306] + x*(5.0*E[307] + x*(6.0*E[308])))));
@@ -679,7 +690,7 @@ inline double CNDAD_d([[maybe_unused]] const double* E, double RAL, double DAILA
     return h0 + h1*DAILA + h2*DAILA*DAILA*DAILA;
 }
 
-inline double CMNP([[maybe_unused]] const double* E, double RAL) {
+F15_FAMILY double CMNP([[maybe_unused]] const double* E, double RAL) {
     if ((RAL <= 0.55851)) {  // listing: RAL .LT. 0.55851
         [[maybe_unused]] const double x = RAL - (0.104722);
         const double h0 = E[312] + x*(E[313] + x*(E[314] + x*(E[315] + x*(E[316] + x*(E[317] + x*(E[318] + x*(E[319] + x*(E[320] + x*(E[321])))))))));
@@ -698,7 +709,7 @@ inline double CMNP([[maybe_unused]] const double* E, double RAL) {
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CMNP_d([[maybe_unused]] const double* E, double RAL, double* d) {
+F15_FAMILY double CMNP_d([[maybe_unused]] const double* E, double RAL, double* d) {
     if ((RAL <= 0.55851)) {
         [[maybe_unused]] const double x = RAL - (0.104722);
         const double h0 = E[312] + x*(E[313] + x*(E[314] + x*(E[315] + x*(E[316] + x*(E[317] + x*(E[318] + x*(E[319] + x*(E[320] + x*(E[321])))))))));
@@ -724,7 +735,7 @@ inline double CMNP_d([[maybe_unused]] const double* E, double RAL, double* d) {
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CMNR([[maybe_unused]] const double* E, double RAL) {
+F15_FAMILY double CMNR([[maybe_unused]] const double* E, double RAL) {
     if ((RAL <= -0.069813)) {  // listing: RAL .LE. -0.069813
         [[maybe_unused]] const double x = RAL - (-0.209439);
         const double h0 = E[336];
@@ -753,7 +764,7 @@ inline double CMNR([[maybe_unused]] const double* E, double RAL) {
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CMNR_d([[maybe_unused]] const double* E, double RAL, double* d) {
+F15_FAMILY double CMNR_d([[maybe_unused]] const double* E, double RAL, double* d) {
     if ((RAL <= -0.069813)) {
         [[maybe_unused]] const double x = RAL - (-0.209439);
         const double h0 = E[336];
@@ -791,7 +802,7 @@ inline double CMNR_d([[maybe_unused]] const double* E, double RAL, double* d) {
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double CNDTD([[maybe_unused]] const double* E, double RAL, double DELESR) {
+F15_FAMILY double CNDTD([[maybe_unused]] const double* E, double RAL, double DELESR) {
     [[maybe_unused]] const double x = RAL - (0.610865);
     const double h0 = E[354] + x*(E[355] + x*(E[356] + x*(E[357] + x*(E[358] + x*(E[359] + x*(E[360]))))));
     const double h1 = E[361] + x*(E[362]);
@@ -799,7 +810,7 @@ inline double CNDTD([[maybe_unused]] const double* E, double RAL, double DELESR)
     return h0 + h1*DELESR + h2*DELESR*DELESR;
 }
 
-inline double CNDTD_d([[maybe_unused]] const double* E, double RAL, double DELESR, double* d) {
+F15_FAMILY double CNDTD_d([[maybe_unused]] const double* E, double RAL, double DELESR, double* d) {
     [[maybe_unused]] const double x = RAL - (0.610865);
     const double h0 = E[354] + x*(E[355] + x*(E[356] + x*(E[357] + x*(E[358] + x*(E[359] + x*(E[360]))))));
     const double dh0 = E[355] + x*(2.0*E[356] + x*(3.0*E[357] + x*(4.0*E[358] + x*(5.0*E[359] + x*(6.0*E[360])))));
@@ -811,7 +822,7 @@ inline double CNDTD_d([[maybe_unused]] const double* E, double RAL, double DELES
     return h0 + h1*DELESR + h2*DELESR*DELESR;
 }
 
-inline double EPA02S([[maybe_unused]] const double* E, double BETA) {
+F15_FAMILY double EPA02S([[maybe_unused]] const double* E, double BETA) {
     if ((BETA < -1.0)) {  // listing: BETA .LT. -1.0
         [[maybe_unused]] const double x = BETA - (-15.5);
         const double h0 = E[364];
@@ -830,7 +841,7 @@ inline double EPA02S([[maybe_unused]] const double* E, double BETA) {
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double EPA02S_d([[maybe_unused]] const double* E, double BETA, double* d) {
+F15_FAMILY double EPA02S_d([[maybe_unused]] const double* E, double BETA, double* d) {
     if ((BETA < -1.0)) {
         [[maybe_unused]] const double x = BETA - (-15.5);
         const double h0 = E[364];
@@ -854,7 +865,7 @@ inline double EPA02S_d([[maybe_unused]] const double* E, double BETA, double* d)
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double EPA02L([[maybe_unused]] const double* E, double BETA) {
+F15_FAMILY double EPA02L([[maybe_unused]] const double* E, double BETA) {
     if ((BETA < -5.0)) {  // listing: BETA .LT. -5.0
         [[maybe_unused]] const double x = BETA - (-17.5);
         const double h0 = E[370];
@@ -873,7 +884,7 @@ inline double EPA02L([[maybe_unused]] const double* E, double BETA) {
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-inline double EPA02L_d([[maybe_unused]] const double* E, double BETA, double* d) {
+F15_FAMILY double EPA02L_d([[maybe_unused]] const double* E, double BETA, double* d) {
     if ((BETA < -5.0)) {
         [[maybe_unused]] const double x = BETA - (-17.5);
         const double h0 = E[370];
@@ -898,3 +909,8 @@ inline double EPA02L_d([[maybe_unused]] const double* E, double BETA, double* d)
 }
 
 }  // namespace f15::model::generated
+
+#undef F15_FAMILY
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
