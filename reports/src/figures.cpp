@@ -55,11 +55,16 @@ void bifurcation_figure(const aircraft::RunResult& r, const std::vector<Overlay>
         const auto& pts = b.branch.points;
         for (std::size_t i = 0; i < pts.size(); ++i) {
             const bool s = pts[i].stability.unstable == 0;
-            const std::string line = fmt(pts[i].lambda) + " " + fmt(pts[i].u[0]) + "\n";
+            // Columns: parameter, alpha, p, q, r.
+            auto row = [&](std::size_t k) {
+                return fmt(pts[k].lambda) + " " + fmt(pts[k].u[0]) + " " + fmt(pts[k].u[2]) + " " + fmt(pts[k].u[3]) + " " +
+                       fmt(pts[k].u[4]) + "\n";
+            };
+            const std::string line = row(i);
             (s ? stable : unstable) << line;
             if (i + 1 < pts.size() && (pts[i + 1].stability.unstable == 0) != s) {
                 (s ? unstable : stable) << line;  // start the other stretch here
-                (s ? stable : unstable) << fmt(pts[i + 1].lambda) << " " << fmt(pts[i + 1].u[0]) << "\n\n";
+                (s ? stable : unstable) << row(i + 1) << "\n";
             }
         }
         stable << "\n\n";
@@ -69,13 +74,18 @@ void bifurcation_figure(const aircraft::RunResult& r, const std::vector<Overlay>
     for (const auto& b : r.branches)
         for (const auto& sp : b.branch.special)
             if (sp.type != engine::PointType::EP) marks[engine::to_string(sp.type)] << fmt(sp.lambda) << " " << fmt(sp.u[0]) << "\n";
-    write_text(dir / (stem + ".stable.dat"), stable.str() + "0 -1000\n");
-    write_text(dir / (stem + ".unstable.dat"), unstable.str() + "0 -1000\n");
+    // A line of undefined values keeps a file that would be empty (a branch entirely stable or
+    // unstable) readable by gnuplot.
+    write_text(dir / (stem + ".stable.dat"), stable.str() + "NaN NaN NaN NaN NaN\n");
+    write_text(dir / (stem + ".unstable.dat"), unstable.str() + "NaN NaN NaN NaN NaN\n");
     std::ostringstream gp;
     const fs::path tmp = dir / ("." + stem + ".svg.tmp");
-    gp << kStyle << "set output '" << tmp.filename().string() << "'\n";
-    gp << "set title \"" << r.spec.name << " (" << r.spec.variant.name << ")\" noenhanced\n";
-    gp << "set xlabel '" << model::kParamNames[r.spec.parameter] << "' noenhanced\nset ylabel 'alpha (deg)'\n";
+    gp << "set terminal svg size 900,820 dynamic enhanced font 'Helvetica,13' background rgb 'white'\n"
+          "set grid lc rgb '#dddddd'\nset border lc rgb '#444444'\nset key outside right top box lc rgb '#bbbbbb'\n";
+    gp << "set lmargin 10\nset rmargin 18\nset output '" << tmp.filename().string() << "'\n";
+    gp << "set multiplot title \"" << r.spec.name << " (" << r.spec.variant.name << ")\" noenhanced\n";
+    gp << "set size 1,0.58\nset origin 0,0.40\n";
+    gp << "set xlabel ''\nset ylabel 'alpha (deg)'\n";
     gp << "set yrange [*:*]\n";
     int oi = 0;
     for (const auto& o : overlays) {
@@ -91,8 +101,8 @@ void bifurcation_figure(const aircraft::RunResult& r, const std::vector<Overlay>
         }
     }
     gp << "set yrange [-25:95]\n";
-    gp << "plot '" << stem << ".stable.dat' with lines lw 2.2 lc rgb '#1f4e9c' title 'stable', \\\n"
-       << "     '" << stem << ".unstable.dat' with lines lw 1.4 dt (8,5) lc rgb '#c0392b' title 'unstable'";
+    gp << "plot '" << stem << ".stable.dat' using 1:2 with lines lw 2.2 lc rgb '#1f4e9c' title 'stable', \\\n"
+       << "     '" << stem << ".unstable.dat' using 1:2 with lines lw 1.4 dt (8,5) lc rgb '#c0392b' title 'unstable'";
     const std::map<std::string, std::string> style = {{"HB", "pt 5 ps 1.1 lc rgb '#000000'"}, {"LP", "pt 9 ps 1.3 lc rgb '#2e7d32'"},
                                                       {"BP", "pt 7 ps 1.1 lc rgb '#6a1b9a'"}, {"NS-fit", "pt 2 ps 1.3 lc rgb '#ef6c00'"}};
     for (const auto& [type, data] : marks) {
@@ -102,6 +112,20 @@ void bifurcation_figure(const aircraft::RunResult& r, const std::vector<Overlay>
     }
     if (!overlays.empty()) gp << ", \\\n     NaN with boxes fc rgb '#f3d27a' fs solid 0.5 title 'thesis +/- tol'";
     gp << "\n";
+    // The body rates below, as the thesis draws them for the vectoring sweeps (stable solid,
+    // unstable dashed); the thesis-value bands on the parameter axis are kept, those in alpha not.
+    gp << "unset label\n";
+    for (std::size_t k = 0; k < overlays.size(); ++k)
+        if (overlays[k].axis != "parameter") gp << "unset object " << k + 1 << "\n";
+    gp << "set size 1,0.40\nset origin 0,0\nset autoscale y\nset ylabel 'p, q, r (rad/s)'\nset xlabel '"
+       << model::kParamNames[r.spec.parameter] << "' noenhanced\n";
+    gp << "plot '" << stem << ".stable.dat' using 1:3 with lines lw 2 lc rgb '#6a1b9a' title 'p', '" << stem
+       << ".unstable.dat' using 1:3 with lines lw 1.2 dt (8,5) lc rgb '#6a1b9a' notitle, \\\n"
+       << "     '" << stem << ".stable.dat' using 1:4 with lines lw 2 lc rgb '#ef6c00' title 'q', '" << stem
+       << ".unstable.dat' using 1:4 with lines lw 1.2 dt (8,5) lc rgb '#ef6c00' notitle, \\\n"
+       << "     '" << stem << ".stable.dat' using 1:5 with lines lw 2 lc rgb '#2e7d32' title 'r', '" << stem
+       << ".unstable.dat' using 1:5 with lines lw 1.2 dt (8,5) lc rgb '#2e7d32' notitle\n";
+    gp << "unset multiplot\n";
     const fs::path script = dir / (stem + ".gp");
     write_text(script, gp.str());
     run_gnuplot(script, tmp, svg);

@@ -1,7 +1,7 @@
 #pragma once
 // Figures by gnuplot (SVG): bifurcation diagrams drawn the way the thesis and AUTO users draw
-// them (alpha against the swept parameter; stable solid, unstable dashed; HB, LP, BP, NS-fit
-// markers; the thesis's values as markers with their tolerance), and time histories with the
+// them (alpha against the swept parameter, and p, q, r below it; stable solid, unstable dashed;
+// HB, LP, BP, NS-fit markers; the thesis's values as bands with their tolerance), and time histories with the
 // event times marked. The data and the gnuplot script of every figure are kept beside it.
 #include <filesystem>
 #include <string>
