@@ -95,17 +95,8 @@ json compute_baselines() {
 }
 
 json load_baselines() {
+    const json b = read_golden_file("baselines.json", "f15check-baselines/1", " (write it with `f15check bless`)");
     const std::string path = repository_root() + "/golden/baselines.json";
-    std::ifstream in(path);
-    if (!in) throw std::runtime_error(path + ": cannot be opened (write it with `f15check bless`)");
-    json b;
-    try {
-        b = json::parse(in);
-    } catch (const json::exception& e) {
-        throw std::runtime_error(path + ": not valid JSON: " + e.what());
-    }
-    if (!b.is_object() || b.value("schema", "") != "f15check-baselines/1")
-        throw std::runtime_error(path + ": schema: must be \"f15check-baselines/1\"");
     for (const char* k : {"equilibria", "simulations"})
         if (!b.contains(k) || !b[k].is_object()) throw std::runtime_error(path + ": " + k + ": missing or not an object");
     return b;

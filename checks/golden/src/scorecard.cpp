@@ -13,17 +13,8 @@ namespace f15::golden {
 using nlohmann::json;
 
 json load_claims() {
+    const json doc = read_golden_file("thesis_claims.json", "f15check-thesis-claims/1");
     const std::string path = repository_root() + "/golden/thesis_claims.json";
-    std::ifstream in(path);
-    if (!in) throw std::runtime_error(path + ": cannot be opened");
-    json doc;
-    try {
-        doc = json::parse(in);
-    } catch (const json::exception& e) {
-        throw std::runtime_error(path + ": not valid JSON: " + e.what());
-    }
-    if (!doc.is_object() || doc.value("schema", "") != "f15check-thesis-claims/1")
-        throw std::runtime_error(path + ": schema: must be \"f15check-thesis-claims/1\"");
     if (!doc.contains("claims") || !doc["claims"].is_array()) throw std::runtime_error(path + ": claims: must be an array");
     for (std::size_t i = 0; i < doc["claims"].size(); ++i) {
         const json& c = doc["claims"][i];

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <stdexcept>
 #include <limits>
 
 #include "f15/aircraft/equilibrium_problem.hpp"
@@ -56,6 +58,21 @@ std::vector<std::string> json_names(const std::string& dir) {
     return n;
 }
 }  // namespace
+
+nlohmann::json read_golden_file(const std::string& name, const std::string& schema, const std::string& hint) {
+    const std::string path = repository_root() + "/golden/" + name;
+    std::ifstream in(path);
+    if (!in) throw std::runtime_error(path + ": cannot be opened" + hint);
+    nlohmann::json doc;
+    try {
+        doc = nlohmann::json::parse(in);
+    } catch (const nlohmann::json::exception& e) {
+        throw std::runtime_error(path + ": not valid JSON: " + e.what());
+    }
+    if (!doc.is_object() || doc.value("schema", "") != schema)
+        throw std::runtime_error(path + ": schema: must be \"" + schema + "\"");
+    return doc;
+}
 
 std::vector<std::string> thesis_run_names() { return json_names(repository_root() + "/checks/f15/runs"); }
 std::vector<std::string> thesis_simulation_names() { return json_names(repository_root() + "/checks/f15/simulations"); }

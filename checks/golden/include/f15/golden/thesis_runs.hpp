@@ -1,6 +1,7 @@
 #pragma once
 // The thesis's run files executed once per test binary, and small queries on their results.
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <map>
 #include <string>
 
@@ -24,6 +25,10 @@ const ModelEdit& model_edit();
 
 // The result of checks/f15/runs/NAME.json (computed on first use, then cached).
 const aircraft::RunResult& thesis_run(const std::string& name);
+
+// golden/NAME of the repository, parsed, with its "schema" checked; std::runtime_error naming the
+// file when it cannot be opened (with `hint`), is not JSON, or has another schema.
+nlohmann::json read_golden_file(const std::string& name, const std::string& schema, const std::string& hint = "");
 
 // The names of the thesis's run files and simulation files (sorted).
 std::vector<std::string> thesis_run_names();
