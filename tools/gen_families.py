@@ -218,6 +218,23 @@ class ExpansionTable:
         return base
 
 
+class LaneTable:
+    """The alpha polynomials evaluated as a batch (alpha_polynomials.hpp): every group that is a
+    polynomial of degree >= 1 in RAL, in every piece. Lanes are numbered after all families are
+    read, by descending degree, so that blocks of four lanes have similar degrees."""
+
+    def __init__(self):
+        self.rows = []  # (base, degree, center_text)
+
+    def add(self, base, degree, center_text):
+        self.rows.append((base, degree, center_text))
+        return f"@LANE{len(self.rows) - 1}@"
+
+    def numbering(self):
+        order = sorted(range(len(self.rows)), key=lambda i: (-self.rows[i][1], i))
+        return {old: new for new, old in enumerate(order)}, [self.rows[i] for i in order]
+
+
 def piece_center(piece, prim):
     """A point in the middle of the piece's interval within the model's domain."""
     lo, hi = VARIABLE_RANGE[prim]
@@ -229,8 +246,10 @@ def piece_center(piece, prim):
     return round(0.5 * (lo + hi), 6)
 
 
-def fast_piece(fam_name, pi, piece, variables, slots, expansions):
-    """Returns (value_code_lines, deriv_code_lines) computing v (and d[]) for one piece.
+def fast_piece(fam_name, pi, piece, variables, slots, expansions, lanes):
+    """Returns (value_code_lines, deriv_code_lines, batched_value_code_lines,
+    batched_deriv_code_lines) for one piece: v; v and d[]; and the same two with the polynomials
+    in RAL of degree >= 1 read from the alpha polynomials' batches H (values) and DH (slopes).
 
     Every group (a polynomial in the primary variable times a monomial in the others) is
     evaluated from coefficients re-expanded about the middle m of the piece: the printed
@@ -254,7 +273,7 @@ def fast_piece(fam_name, pi, piece, variables, slots, expansions):
     # polynomials in x about t = center - shift.
     offset = f"{center!r}L" if not shift else f"{center!r}L - {ld_lit(shift_text(piece, prim))}"
     lines = [f"[[maybe_unused]] const double x = {prim} - ({center!r});"]
-    val_lines, der_lines = list(lines), list(lines)
+    val_lines, der_lines, batch_lines, batch_der_lines = list(lines), list(lines), [], []
     vterms, dterms_prim, dterms_sec = [], [], [[] for _ in secs]
     for gi, (key, degs) in enumerate(sorted(groups.items())):
         n = max(degs)
@@ -267,20 +286,32 @@ def fast_piece(fam_name, pi, piece, variables, slots, expansions):
         mono = sec_monomial(secs, key)
         val_lines.append(f"const double h{gi} = {h};")
         der_lines.append(f"const double h{gi} = {h};")
+        batched = prim == "RAL" and n >= 1
+        lane = lanes.add(base, n, repr(center)) if batched else None
+        batch_lines.append(f"const double h{gi} = H[{lane}];" if batched else f"const double h{gi} = {h};")
+        batch_der_lines.append(f"const double h{gi} = H[{lane}];" if batched else f"const double h{gi} = {h};")
         vterms.append(f"h{gi}" + (f"*{mono}" if mono else ""))
         if n >= 1:
             der_lines.append(f"const double dh{gi} = {dh};")
+            batch_der_lines.append(f"const double dh{gi} = DH[{lane}];" if batched else f"const double dh{gi} = {dh};")
             dterms_prim.append(f"dh{gi}" + (f"*{mono}" if mono else ""))
         for j in range(len(secs)):
             sp = sec_partial(secs, key, j)
             if sp:
                 dterms_sec[j].append(f"h{gi}*{sp}" if sp != "1.0" else f"h{gi}")
-    val_lines.append("return " + (" + ".join(vterms) if vterms else "0.0") + ";")
-    der_lines.append("d[0] = " + (" + ".join(dterms_prim) if dterms_prim else "0.0") + ";")
+    value_return = "return " + (" + ".join(vterms) if vterms else "0.0") + ";"
+    partials = ["d[0] = " + (" + ".join(dterms_prim) if dterms_prim else "0.0") + ";"]
     for j in range(len(secs)):
-        der_lines.append(f"d[{j + 1}] = " + (" + ".join(dterms_sec[j]) if dterms_sec[j] else "0.0") + ";")
-    der_lines.append("return " + (" + ".join(vterms) if vterms else "0.0") + ";")
-    return val_lines, der_lines
+        partials.append(f"d[{j + 1}] = " + (" + ".join(dterms_sec[j]) if dterms_sec[j] else "0.0") + ";")
+    val_lines.append(value_return)
+    der_lines += partials + [value_return]
+    # The batched forms declare x only where a group still evaluates its own polynomial in it.
+    for bl in (batch_lines, batch_der_lines):
+        if any(" x" in l or "x*" in l for l in bl):
+            bl.insert(0, lines[0])
+    batch_lines.append(value_return)
+    batch_der_lines += partials + [value_return]
+    return val_lines, der_lines, batch_lines, batch_der_lines
 
 
 # The model's domain in the fits' units (alpha -20..90 deg), for the expansion centres.
@@ -308,18 +339,21 @@ def fast_condition(var, tests):
 def gen_fast(fams, spec):
     slots = SlotTable()
     expansions = ExpansionTable()
+    lanes = LaneTable()
     defs = []
     for name, fam in fams.items():
         variables = monomial_vars(fam)
         args = ", ".join(f"double {v}" for v in variables)
-        vbody, dbody = [], []
+        vbody, dbody, hbody, hdbody = [], [], [], []
         pieces = fam["pieces"]
         single = len(pieces) == 1 and pieces[0]["interval"].get("lower") is None and pieces[0]["interval"].get("upper") is None
         for pi, p in enumerate(pieces):
-            vl, dl = fast_piece(name, pi, p, variables, slots, expansions)
+            vl, dl, hl, hdl = fast_piece(name, pi, p, variables, slots, expansions, lanes)
             if single:
                 vbody += vl
                 dbody += dl
+                hbody += hl
+                hdbody += hdl
             else:
                 var, tests = interval_tests(p["interval"])
                 cond = fast_condition(var, tests)
@@ -327,15 +361,29 @@ def gen_fast(fams, spec):
                 vbody += ["    " + l for l in vl] + ["}"]
                 dbody.append(f"if ({cond}) {{")
                 dbody += ["    " + l for l in dl] + ["}"]
+                hbody.append(f"if ({cond}) {{")
+                hbody += ["    " + l for l in hl] + ["}"]
+                hdbody.append(f"if ({cond}) {{")
+                hdbody += ["    " + l for l in hdl] + ["}"]
         if not single:
             # The pieces cover the real line; only NaN reaches here, and NaN is rejected upstream.
             vbody.append("return std::numeric_limits<double>::quiet_NaN();")
             dbody.append("for (int i = 0; i < %d; ++i) d[i] = std::numeric_limits<double>::quiet_NaN();" % len(variables))
             dbody.append("return std::numeric_limits<double>::quiet_NaN();")
+            hbody.append("return std::numeric_limits<double>::quiet_NaN();")
+            hdbody += dbody[-2:]
         defs.append(f"F15_FAMILY double {name}([[maybe_unused]] const double* E, {args}) {{")
         defs += ["    " + l for l in vbody] + ["}\n"]
         defs.append(f"F15_FAMILY double {name}_d([[maybe_unused]] const double* E, {args}, double* d) {{")
         defs += ["    " + l for l in dbody] + ["}\n"]
+        if any("@LANE" in l for l in hbody):
+            hargs = ", ".join(f"[[maybe_unused]] double {v}" if v == variables[0] else f"double {v}" for v in variables)
+            defs.append(f"F15_FAMILY double {name}_h([[maybe_unused]] const double* E, const double* H, {hargs}) {{")
+            defs += ["    " + l for l in hbody] + ["}\n"]
+            defs.append(f"F15_FAMILY double {name}_hd([[maybe_unused]] const double* E, const double* H, const double* DH, {hargs}, double* d) {{")
+            defs += ["    " + l for l in hdbody] + ["}\n"]
+    lane_number, lane_rows = lanes.numbering()
+    defs = [re.sub(r"@LANE(\d+)@", lambda m: str(lane_number[int(m.group(1))]), l) for l in defs]
 
     # Numeric rejected candidates of the ambiguity table that replace exactly one tagged literal.
     tagged = {}
@@ -382,6 +430,13 @@ def gen_fast(fams, spec):
            f"inline constexpr std::size_t kExpandedCount = {expansions.size};",
            "// Fills E[kExpandedCount] from the literal table C (long double, as printed or overridden).",
            "void expand_literals(const long double* C, double* E);\n",
+           "// The alpha polynomials of the batch (alpha_polynomials.hpp): lane i is the polynomial of",
+           "// degree `degree` with coefficients E[base..base+degree] in x = RAL - centre. Sorted by degree.",
+           "struct AlphaLane {\n    int base;\n    int degree;\n    double centre;\n};",
+           f"inline constexpr std::size_t kAlphaLaneCount = {len(lane_rows)};",
+           f"inline constexpr std::array<AlphaLane, kAlphaLaneCount> kAlphaLanes = {{{{",
+           *[f"    AlphaLane{{{b}, {n}, {c}}}," for b, n, c in lane_rows],
+           "}};\n",
            "// Where the piecewise families switch pieces (RAL in rad, BETA in deg), as printed.",
            "struct Breakpoint {\n    const char* family;\n    const char* variable;\n    double value;\n};",
            f"inline constexpr std::array<Breakpoint, {len(breakpoints)}> kBreakpoints = {{{{",
@@ -389,7 +444,10 @@ def gen_fast(fams, spec):
            "}};\n",
            "}  // namespace f15::model::generated"]
     hpp = [HEADER, "#pragma once\n", "// The fast form's polynomial families: Horner evaluation with exact partial derivatives.",
-           "// NAME(E, args) returns the value; NAME_d(E, args, d) also writes d[i] = dNAME/d(args[i]).",
+           "// NAME(E, args) returns the value; NAME_d(E, args, d) also writes d[i] = dNAME/d(args[i]);",
+           "// NAME_h(E, H, args) and NAME_hd(E, H, DH, args, d) are NAME and NAME_d with their alpha",
+           "// polynomials and their slopes read from the batches H and DH (AlphaPolynomials, the same",
+           "// Horner steps: bit-identical to NAME and NAME_d).",
            "// E is the variant's literal table re-expanded about each piece's middle (expand_literals in",
            "// generated_slots.hpp), so double Horner keeps full precision. Piece tests are the",
            "// listing's, rewritten so that the double comparison equals the exact decimal one.",

@@ -12,17 +12,21 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <functional>
 #include <iomanip>
 #include <iostream>
 #include <limits>
 #include <map>
+#include <utility>
 #include <random>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "alpha_polynomials.hpp"
 #include "f15/model/fast_model.hpp"
+#include "pitch_damping_new.hpp"
 #include "f15/model/variant.hpp"
 #include "f15/reference/model.hpp"
 #include "f15/spec_eval/spec_eval.hpp"
@@ -58,6 +62,7 @@ using ReferenceFn = std::function<long double(const Args&)>;
 // see model/src/generated_families.hpp).
 struct Tables {
     const double* E;
+    const f15::model::AlphaPolynomials* alpha;  // the batch that NAME_h and NAME_hd read
 };
 using FastFn = std::function<double(const Tables&, const Args&)>;
 using FastPartialFn = std::function<double(const Tables&, const Args&, double*)>;
@@ -97,20 +102,51 @@ FastForm fast(double (*v)(D, double, double, double, double),
             [d](const Tables& t, const Args& a, double* out) { return d(t.E, a[0], a[1], a[2], a[3], out); }};
 }
 
+// The batched forms NAME_h and NAME_hd, their alpha polynomials (and slopes) evaluated by
+// AlphaPolynomials at RAL = args[0], as FastModel does.
+template <class F, std::size_t... I, class... Pre>
+double call_with_args(F f, const Args& a, std::index_sequence<I...>, Pre... pre) {
+    return f(pre..., a[I]...);
+}
+template <class F, std::size_t... I>
+double call_with_args_out(F f, const Args& a, std::index_sequence<I...>, D E, D H, D DH, double* out) {
+    return f(E, H, DH, a[I]..., out);
+}
+template <class... A>
+constexpr std::size_t arity(double (*)(D, D, A...)) { return sizeof...(A); }
+template <class Fh, class Fhd>
+FastForm batched(Fh h, Fhd hd) {
+    using Seq = std::make_index_sequence<arity(Fh{})>;
+    using f15::model::AlphaPolynomials;
+    return {[h](const Tables& t, const Args& a) {
+                alignas(32) double H[AlphaPolynomials::kValues];
+                t.alpha->evaluate(a[0], H);
+                return call_with_args(h, a, Seq{}, t.E, static_cast<D>(H));
+            },
+            [hd](const Tables& t, const Args& a, double* out) {
+                alignas(32) double H[AlphaPolynomials::kValues], DH[AlphaPolynomials::kValues];
+                t.alpha->evaluate_with_slopes(a[0], H, DH);
+                return call_with_args_out(hd, a, Seq{}, t.E, H, DH, out);
+            }};
+}
+
 struct FamilyForms {
     ReferenceFn reference;
     FastForm fast;  // empty for the special constructs: the fast form keeps CFX, CMMQ_NEW, CYRB,
                     // CNRB and CL private to fast_model.cpp, so only the reference is reachable here
+    FastForm batched = {};  // the families with polynomials in RAL: NAME_h, NAME_hd
 };
 
 #define F15_GENERIC(NAME) {#NAME, {reference(&ref::NAME<L>), fast(&gen::NAME, &gen::NAME##_d)}}
+#define F15_BATCHED(NAME) \
+    {#NAME, {reference(&ref::NAME<L>), fast(&gen::NAME, &gen::NAME##_d), batched(&gen::NAME##_h, &gen::NAME##_hd)}}
 const std::map<std::string, FamilyForms>& forms() {
     static const std::map<std::string, FamilyForms> table = {
-        F15_GENERIC(CFZ1),  F15_GENERIC(CFX1),     F15_GENERIC(CFX2),   F15_GENERIC(CFY1),  F15_GENERIC(CFYP),
-        F15_GENERIC(CFYR),  F15_GENERIC(CYDAD),    F15_GENERIC(CYDRD),  F15_GENERIC(CYDTD), F15_GENERIC(CML1),
-        F15_GENERIC(CMLP),  F15_GENERIC(CMLR),     F15_GENERIC(CLDAD),  F15_GENERIC(CLDRD), F15_GENERIC(CLDTD),
-        F15_GENERIC(DCLB),  F15_GENERIC(CMM1),     F15_GENERIC(CMMQ_OLD), F15_GENERIC(CMN1), F15_GENERIC(CNDRD),
-        F15_GENERIC(CNDAD), F15_GENERIC(CMNP),     F15_GENERIC(CMNR),   F15_GENERIC(CNDTD), F15_GENERIC(EPA02S),
+        F15_BATCHED(CFZ1),  F15_GENERIC(CFX1),     F15_BATCHED(CFX2),   F15_BATCHED(CFY1),  F15_BATCHED(CFYP),
+        F15_BATCHED(CFYR),  F15_BATCHED(CYDAD),    F15_BATCHED(CYDRD),  F15_BATCHED(CYDTD), F15_BATCHED(CML1),
+        F15_BATCHED(CMLP),  F15_BATCHED(CMLR),     F15_BATCHED(CLDAD),  F15_BATCHED(CLDRD), F15_BATCHED(CLDTD),
+        F15_BATCHED(DCLB),  F15_BATCHED(CMM1),     F15_BATCHED(CMMQ_OLD), F15_BATCHED(CMN1), F15_BATCHED(CNDRD),
+        F15_BATCHED(CNDAD), F15_BATCHED(CMNP),     F15_BATCHED(CMNR),   F15_BATCHED(CNDTD), F15_GENERIC(EPA02S),
         F15_GENERIC(EPA02L),
         {"CL", {reference(&ref::CL_ARTIFACT<L>), {}}},
         {"CFX", {reference(&ref::CFX<L>), {}}},
@@ -121,6 +157,7 @@ const std::map<std::string, FamilyForms>& forms() {
     return table;
 }
 #undef F15_GENERIC
+#undef F15_BATCHED
 
 const SpecEvaluator& spec() {
     static const SpecEvaluator evaluator;
@@ -129,7 +166,8 @@ const SpecEvaluator& spec() {
 
 const Tables& slots() {
     static const f15::model::FastModel model;
-    static const Tables tables{model.expanded_literals().data()};
+    static const f15::model::AlphaPolynomials alpha(model.expanded_literals().data());
+    static const Tables tables{model.expanded_literals().data(), &alpha};
     return tables;
 }
 
@@ -475,4 +513,64 @@ TEST_CASE("fast form partials match 50-digit central differences away from break
     print_table("[crosscheck] fast form partials vs 50-digit central differences (* = points at a breakpoint "
                 "skipped); columns refer to the derivative",
                 rows);
+}
+
+TEST_CASE("the batched families (alpha polynomials evaluated together) equal the families bit for bit",
+          "[crosscheck][families][fast][batch]") {
+    // AlphaPolynomials runs the families' own Horner steps four lanes at a time; NAME_h and
+    // NAME_hd read them. Equality is exact: the same IEEE operations on the same doubles.
+    int families = 0, compared = 0;
+    for (const std::string& family : spec().family_names()) {
+        const FamilyForms& f = forms().at(family);
+        if (!f.batched.value) continue;
+        ++families;
+        const std::size_t n = spec().variables(family).size();
+        for (const Point& p : points(family)) {
+            INFO(describe(family, p.args));
+            const double v = f.fast.value(slots(), p.args), vb = f.batched.value(slots(), p.args);
+            std::vector<double> d(n), db(n);
+            const double vd = f.fast.partial(slots(), p.args, d.data());
+            const double vdb = f.batched.partial(slots(), p.args, db.data());
+            CHECK(std::memcmp(&v, &vb, sizeof v) == 0);
+            CHECK(std::memcmp(&vd, &vdb, sizeof vd) == 0);
+            CHECK(std::memcmp(d.data(), db.data(), n * sizeof(double)) == 0);
+            ++compared;
+        }
+    }
+    CHECK(families == 23);  // every family with a polynomial in RAL (all but CFX1, EPA02S, EPA02L)
+    std::cout << "\n[crosscheck] batched families: " << families << " families, " << compared
+              << " points (breakpoints +/- 3 ulps and random), values and partials bit-identical\n";
+}
+
+TEST_CASE("the fast CMMQ_NEW (re-expanded, double) matches the 50-digit spec", "[crosscheck][families][fast]") {
+    // Re-expanded about the middle of each fit's range, double Horner errs by about 1e-16 times
+    // the sum of |terms| about that middle (at most 2.4e3, F1 at -20 deg): 1e-12 absolute leaves
+    // a factor of about 4 on that bound. The printed form's sum of |terms| reaches 5e5 (F2 at
+    // 45 deg), so the family tolerance (1e-12 x abs_sum) would be far looser than this.
+    ErrorStats stats;
+    double worst_abs = 0, worst_at = 0, worst_slope = 0;
+    for (const Point& p : points("CMMQ_NEW")) {
+        const double A = p.args[0];
+        double slope = 0;
+        const double v = f15::model::pitch_damping_new::value(A);
+        CHECK(f15::model::pitch_damping_new::value_and_slope(A, slope) == v);
+        const double err = abs(Real(v) - p.exact.value).convert_to<double>();
+        if (err > worst_abs) worst_abs = err, worst_at = A;
+        stats.add("CMMQ_NEW", p, Real(v), kFastTolerance);
+        CHECK(err <= 1e-12);
+        // The slope against a central difference in 50 digits, away from the blend ends.
+        if (!p.breakpoint) {
+            const Real a(A);
+            const Real up = spec().family("CMMQ_NEW", std::vector<Real>{a + kDifferenceStep}).value;
+            const Real down = spec().family("CMMQ_NEW", std::vector<Real>{a - kDifferenceStep}).value;
+            const Real exact_slope = (up - down) / (2 * kDifferenceStep);
+            const double e = abs(Real(slope) - exact_slope).convert_to<double>() / (1.0 + std::abs(slope));
+            worst_slope = std::max(worst_slope, e);
+            CHECK(e <= kPartialTolerance);
+        }
+    }
+    CHECK(stats.failures == 0);
+    CHECK(stats.points >= kRandomPoints);
+    std::cout << "\n[crosscheck] fast CMMQ_NEW vs 50-digit spec: " << stats.points << " points, worst |error| "
+              << worst_abs << " at A = " << worst_at << " deg, worst relative slope error " << worst_slope << "\n";
 }

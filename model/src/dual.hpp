@@ -44,27 +44,6 @@ template <int N> Dual<N> operator/(double a, const Dual<N>& b) {
     return {q, (-q / b.v) * b.g};
 }
 
-template <int N> Dual<N> sin(const Dual<N>& a) { return {std::sin(a.v), std::cos(a.v) * a.g}; }
-template <int N> Dual<N> cos(const Dual<N>& a) { return {std::cos(a.v), -std::sin(a.v) * a.g}; }
-
-// sin and cos of one angle; an exactly zero angle (the thrust vector angles of most runs, beta
-// and phi on symmetric branches) skips the library call: sin(+-0) = +-0 and cos(+-0) = 1 exactly,
-// so the results are bit-identical to std::sin and std::cos (and to sin, cos above for duals).
-inline void sin_cos(double a, double& s, double& c) {
-    if (a == 0.0) {
-        s = a;
-        c = 1.0;
-    } else {
-        s = std::sin(a);
-        c = std::cos(a);
-    }
-}
-template <int N> void sin_cos(const Dual<N>& a, Dual<N>& s, Dual<N>& c) {
-    double sv, cv;
-    sin_cos(a.v, sv, cv);
-    s = {sv, cv * a.g};
-    c = {cv, -sv * a.g};
-}
 // d|x|/dx = sign(x), 0 at 0. Every |.| of the model multiplies a factor that is 0 at the kink
 // (EPA02S/L at beta = 0, the rudder or aileron itself), so the product's derivative is exact.
 template <int N> Dual<N> abs(const Dual<N>& a) {

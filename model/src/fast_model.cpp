@@ -7,10 +7,14 @@
 
 #include <array>
 #include <cmath>
+#include <memory>
 #include <type_traits>
 
 #include "dual.hpp"
+#include "alpha_polynomials.hpp"
 #include "generated_families.hpp"
+#include "pitch_damping_new.hpp"
+#include "sin_cos_batch.hpp"
 
 namespace f15::model {
 namespace {
@@ -34,21 +38,6 @@ constexpr double DTFLX3 = 0.975, DRFLX3 = 0.89, EPA43 = 1.0, DCNB = -2.5e-4;
 constexpr double CL_DIVISOR = 57.29578;
 constexpr double ENGINE_Y_FT = 25.5 / 12.0, ENGINE_Z_FT = 0.25 / 12.0, NOZZLE_X_FT = 20.219;
 
-// Evaluate a generated family at double or dual arguments.
-// E: the variant's literals re-expanded about each piece's middle (FastModel::expanded_).
-template <auto Fv, auto Fd, class... A>
-auto family(const double* E, const A&... a) {
-    if constexpr ((std::is_same_v<A, double> && ...)) {
-        return Fv(E, a...);
-    } else {
-        double d[sizeof...(A)];
-        std::common_type_t<A...> out(Fd(E, value(a)..., d));
-        int i = 0;
-        ((out.g += d[i++] * a.g), ...);
-        return out;
-    }
-}
-
 // A function of one argument known by value and derivative, lifted onto T.
 template <class T>
 T lift(double v, double dv, const T& a) {
@@ -58,57 +47,6 @@ T lift(double v, double dv, const T& a) {
         return v;
     } else {
         return T(v, dv * a.g);
-    }
-}
-
-// CMMQ_NEW (alpha in deg) and its derivative: F1, F2, F3 blended by cubic ramps (spec section 7).
-// The polynomials cancel heavily (F2's terms reach 1e5 at 40 deg for a value of -14), so their
-// values are summed in long double; derivatives in double are ample for the Jacobian.
-void cmmq_new(double A, double& v, double& dv) {
-    static constexpr long double f1[] = {-4.33509L, -0.141624L, 0.0946448L, -0.00798481L, -0.00168344L,
-                                         0.000260037L, 6.64054e-6L, -2.20055e-6L, -2.74413e-8L, 7.14476e-9L,
-                                         2.07046e-10L};
-    static constexpr long double f2[] = {-302.567L, 106.288L, -14.7034L, 1.02524L, -0.0393491L, 0.00084082L,
-                                         -9.365e-6L, 4.2355e-8L};
-    static constexpr long double f3[] = {1724.99L, -158.944L, 5.59729L, -0.0949624L, 0.000779066L, -2.47982e-6L};
-    auto horner = [A](const long double* c, int n, long double& p, double& dp) {
-        const long double a = A;
-        p = c[n - 1];
-        dp = 0.0;
-        for (int k = n - 2; k >= 0; --k) {
-            dp = dp * A + static_cast<double>(p);
-            p = p * a + c[k];
-        }
-    };
-    // Ramp 1 - a*(A-a0)^2 + b*(A-a0)^3 and its slope.
-    auto ramp = [A](double a0, long double a, long double b, long double& r, double& dr) {
-        const long double t = static_cast<long double>(A) - a0;
-        r = 1.0L - a * t * t + b * t * t * t;
-        dr = static_cast<double>(-2.0L * a * t + 3.0L * b * t * t);
-    };
-    long double F1, F2, F3, R, p;
-    double dF1, dF2, dF3, dR;
-    if (A < 10.0) {
-        horner(f1, 11, p, dv);
-        v = static_cast<double>(p);
-    } else if (A < 12.0) {
-        horner(f1, 11, F1, dF1);
-        horner(f2, 8, F2, dF2);
-        ramp(10.0, 0.75L, 0.25L, R, dR);  // R1; R2 = 1 - R1
-        v = static_cast<double>(F1 * R + F2 * (1.0L - R));
-        dv = dF1 * double(R) + dF2 * double(1.0L - R) + double(F1 - F2) * dR;
-    } else if (A < 40.0) {
-        horner(f2, 8, p, dv);
-        v = static_cast<double>(p);
-    } else if (A < 45.0) {
-        horner(f2, 8, F2, dF2);
-        horner(f3, 6, F3, dF3);
-        ramp(40.0, 7.5L / 62.5L, 1.0L / 62.5L, R, dR);  // R3; R4 = 1 - R3
-        v = static_cast<double>(F2 * R + F3 * (1.0L - R));
-        dv = dF2 * double(R) + dF3 * double(1.0L - R) + double(F2 - F3) * dR;
-    } else {
-        horner(f3, 6, p, dv);
-        v = static_cast<double>(p);
     }
 }
 
@@ -156,6 +94,31 @@ T cfx_blend(const T& RAL, const T& CFX1v, const T& CFX2v) {
     return CFX1v * w + CFX2v * (1.0 - w);
 }
 
+// The sines and cosines of the model's six angles, once per evaluation:
+// - the four state angles in one batch: alpha's are used by the coefficients (the body-axis
+//   rotation, in the value and the Jacobian paths alike) and by FUNX, from the one argument
+//   U[0] / DEGRAD;
+// - the thrust vector angles (rad), both zero in all runs but the vectoring sweeps, and then no
+//   call is made (sin(+-0) = +-0, cos(+-0) = 1 exactly).
+struct Trig {
+    double SA, CA, SB, CB, STHE, CTHE, SPHI, CPHI;  // alpha, beta, theta, phi
+    double SP, CP, SY, CY;                          // pitch and yaw vector angles
+};
+Trig trig(const std::array<double, 8>& U, const std::array<double, 8>& PAR) {
+    Trig t;
+    double s[4], c[4];
+    detail::sin_cos4(U[kAlphaDeg] / DEGRAD, U[kBetaDeg] / DEGRAD, U[kThetaDeg] / DEGRAD, U[kPhiDeg] / DEGRAD, s, c);
+    t.SA = s[0], t.CA = c[0], t.SB = s[1], t.CB = c[1], t.STHE = s[2], t.CTHE = c[2], t.SPHI = s[3], t.CPHI = c[3];
+    const double PTAL = PAR[kPitchVectorDeg] / DEGRAD, YTAL = PAR[kYawVectorDeg] / DEGRAD;
+    if (PTAL == 0.0 && YTAL == 0.0) {
+        t.SP = PTAL, t.CP = 1.0, t.SY = YTAL, t.CY = 1.0;
+    } else {
+        detail::sin_cos4(PTAL, YTAL, PTAL, YTAL, s, c);  // two lanes repeat: one batch is the cheapest
+        t.SP = s[0], t.CP = c[0], t.SY = s[1], t.CY = c[1];
+    }
+    return t;
+}
+
 template <class T>
 struct Totals {
     T CX, CY, CZ, CLM, CMM, CNM;
@@ -169,57 +132,48 @@ struct RateDerivatives {
 
 // COEFF, aerodynamic part (spec section 8 and the aerodynamic half of section 9), from alpha, beta,
 // elevator, rudder and aileron (deg) and the rate groups PB, QB, RB (p b/2V, q c/2V, r b/2V).
-// SA, CA: sin and cos of alpha, computed once per evaluation (StateTrig) and shared with FUNX.
-template <class T>
-Totals<T> aero_coeff(const ModelVariant& var, const double* c, const std::array<T, 5>& in, double PB, double QB,
-                     double RB, const T& SA, const T& CA) {
-    using std::abs, detail::abs;
-    const T RAL = in[0] / DEGRAD;
-    const T& BETA = in[1];
-    const T RBETA = BETA / DEGRAD;
-    const T RABET = abs(BETA) / DEGRAD;
+// SA, CA: sin and cos of alpha, computed once per evaluation (Trig) and shared with FUNX.
+// H: the families' polynomials in alpha at RAL, from one batch (AlphaPolynomials, bit-identical
+// to the families' own Horner chains); CFX1 (in CL) and EPA02S/L (in beta) evaluate their own.
+Totals<double> aero_coeff(const ModelVariant& var, const double* c, const double* H, const std::array<double, 5>& in,
+                          double PB, double QB, double RB, double SA, double CA) {
+    const double RAL = in[0] / DEGRAD;
+    const double BETA = in[1];
+    const double RBETA = BETA / DEGRAD;
+    const double RABET = std::abs(BETA) / DEGRAD;
 
-    const T DELESR = in[2] / DEGRAD;
-    const T& DRUDD = in[3];
-    const T& DDA = in[4];
-    const T RARUD = abs(DRUDD) / DEGRAD;
-    const T DAILA = abs(DDA);
-    const T DELEDD = 0.30 * DDA;
+    const double DELESR = in[2] / DEGRAD;
+    const double DRUDD = in[3];
+    const double DDA = in[4];
+    const double RARUD = std::abs(DRUDD) / DEGRAD;
+    const double DAILA = std::abs(DDA);
+    const double DELEDD = 0.30 * DDA;
     double cndr_factor = 1.0, unused_slope;
-    if (var.cndr_corrected) cndr_correction(value(in[2]), cndr_factor, unused_slope);
+    if (var.cndr_corrected) cndr_correction(in[2], cndr_factor, unused_slope);
 
-    const T CFZ = family<gen::CFZ1, gen::CFZ1_d>(c, RAL, DELESR);
-    const T CL = CFZ / CL_DIVISOR;
-    const T CFX = cfx_blend(RAL, family<gen::CFX1, gen::CFX1_d>(c, CL), family<gen::CFX2, gen::CFX2_d>(c, RAL, DELESR));
+    const double CFZ = gen::CFZ1_h(c, H, RAL, DELESR);
+    const double CL = CFZ / CL_DIVISOR;
+    const double CFX = cfx_blend(RAL, gen::CFX1(c, CL), gen::CFX2_h(c, H, RAL, DELESR));
 
-    const T CFYP = family<gen::CFYP, gen::CFYP_d>(c, RAL), CFYR = family<gen::CFYR, gen::CFYR_d>(c, RAL);
-    const T CFY = family<gen::CFY1, gen::CFY1_d>(c, RAL, RABET, DELESR) * family<gen::EPA02L, gen::EPA02L_d>(c, BETA) +
-                  family<gen::CYDAD, gen::CYDAD_d>(c, RAL) * DDA +
-                  family<gen::CYDRD, gen::CYDRD_d>(c, RAL, RARUD) * (DRUDD * (DRFLX5 * EPA43)) +
-                  family<gen::CYDTD, gen::CYDTD_d>(c, RAL, DELESR) * (DTFLX5 * DELEDD) + CFYP * PB + CFYR * RB +
-                  bump(var.cyrb, RAL, RBETA);
-    const T CMLP = family<gen::CMLP, gen::CMLP_d>(c, RAL), CMLR = family<gen::CMLR, gen::CMLR_d>(c, RAL);
-    const T CML = family<gen::CML1, gen::CML1_d>(c, RAL, RABET) * family<gen::EPA02S, gen::EPA02S_d>(c, BETA) +
-                  family<gen::CLDAD, gen::CLDAD_d>(c, RAL, DELESR) * DDA +
-                  family<gen::CLDRD, gen::CLDRD_d>(c, RAL, RARUD) * (DRUDD * (DRFLX1 * EPA43)) +
-                  family<gen::CLDTD, gen::CLDTD_d>(c, RAL, DELESR) * (DTFLX1 * DELEDD) + CMLP * PB + CMLR * RB +
-                  family<gen::DCLB, gen::DCLB_d>(c, RAL) * BETA;
-    T CMMQ;
-    if (var.cmq == PitchDampingFit::mcdonnell_new) {
-        const T A = RAL * DEGRAD;
-        double v, dv;
-        cmmq_new(value(A), v, dv);
-        CMMQ = lift(v, dv, A);
-    } else {
-        CMMQ = family<gen::CMMQ_OLD, gen::CMMQ_OLD_d>(c, RAL);
-    }
-    const T CMM = family<gen::CMM1, gen::CMM1_d>(c, RAL, DELESR) + CMMQ * QB;
-    const T CMNP = family<gen::CMNP, gen::CMNP_d>(c, RAL), CMNR = family<gen::CMNR, gen::CMNR_d>(c, RAL);
-    const T CMN = family<gen::CMN1, gen::CMN1_d>(c, RAL, RABET, DELESR) * family<gen::EPA02S, gen::EPA02S_d>(c, BETA) +
-                  family<gen::CNDAD, gen::CNDAD_d>(c, RAL, DAILA) * DDA +
-                  family<gen::CNDRD, gen::CNDRD_d>(c, RAL, RBETA, RARUD, DELESR) * (DRUDD * (DRFLX3 * EPA43 * cndr_factor)) +
-                  family<gen::CNDTD, gen::CNDTD_d>(c, RAL, DELESR) * (DTFLX3 * DELEDD) + CMNP * PB + CMNR * RB +
-                  DCNB * BETA + bump(var.cnrb, RAL, RBETA);
+    const double CFYP = gen::CFYP_h(c, H, RAL), CFYR = gen::CFYR_h(c, H, RAL);
+    const double CFY = gen::CFY1_h(c, H, RAL, RABET, DELESR) * gen::EPA02L(c, BETA) + gen::CYDAD_h(c, H, RAL) * DDA +
+                       gen::CYDRD_h(c, H, RAL, RARUD) * (DRUDD * (DRFLX5 * EPA43)) +
+                       gen::CYDTD_h(c, H, RAL, DELESR) * (DTFLX5 * DELEDD) + CFYP * PB + CFYR * RB +
+                       bump(var.cyrb, RAL, RBETA);
+    const double CMLP = gen::CMLP_h(c, H, RAL), CMLR = gen::CMLR_h(c, H, RAL);
+    const double CML = gen::CML1_h(c, H, RAL, RABET) * gen::EPA02S(c, BETA) + gen::CLDAD_h(c, H, RAL, DELESR) * DDA +
+                       gen::CLDRD_h(c, H, RAL, RARUD) * (DRUDD * (DRFLX1 * EPA43)) +
+                       gen::CLDTD_h(c, H, RAL, DELESR) * (DTFLX1 * DELEDD) + CMLP * PB + CMLR * RB +
+                       gen::DCLB_h(c, H, RAL) * BETA;
+    const double CMMQ = var.cmq == PitchDampingFit::mcdonnell_new ? pitch_damping_new::value(RAL * DEGRAD)
+                                                                  : gen::CMMQ_OLD_h(c, H, RAL);
+    const double CMM = gen::CMM1_h(c, H, RAL, DELESR) + CMMQ * QB;
+    const double CMNP = gen::CMNP_h(c, H, RAL), CMNR = gen::CMNR_h(c, H, RAL);
+    const double CMN =
+        gen::CMN1_h(c, H, RAL, RABET, DELESR) * gen::EPA02S(c, BETA) + gen::CNDAD_h(c, H, RAL, DAILA) * DDA +
+        gen::CNDRD_h(c, H, RAL, RBETA, RARUD, DELESR) * (DRUDD * (DRFLX3 * EPA43 * cndr_factor)) +
+        gen::CNDTD_h(c, H, RAL, DELESR) * (DTFLX3 * DELEDD) + CMNP * PB + CMNR * RB + DCNB * BETA +
+        bump(var.cnrb, RAL, RBETA);
 
     // Stability-axis lift and drag rotated into body axes (spec section 9).
     return {CFZ * SA - CFX * CA, CFY, -(CFZ * CA + CFX * SA), CML, CMM, CMN};
@@ -228,8 +182,7 @@ Totals<T> aero_coeff(const ModelVariant& var, const double* c, const std::array<
 // COEFF, thrust part (spec section 10), from V/1000, PAR(4), PAR(5), the vector angles (deg) and
 // PAR(8). Per engine, or (ICP = 8) total thrust split about the left-minus-right difference.
 template <class T>
-Totals<T> thrust_coeff(const ModelVariant& var, const std::array<T, 6>& in) {
-    using detail::sin_cos;
+Totals<T> thrust_coeff(const ModelVariant& var, const std::array<T, 6>& in, const Trig& tr) {
     const T VTRFPS = in[0] * 1000.0;
     T ENGPA = in[1], ENGSA = in[2];
     if (var.thrust == ThrustInput::total_thrust) {
@@ -239,9 +192,9 @@ Totals<T> thrust_coeff(const ModelVariant& var, const std::array<T, 6>& in) {
     }
     const T QBARS = (0.5 * RHO * SREF) * (VTRFPS * VTRFPS);
     const T PTAL = in[3] / DEGRAD, YTAL = in[4] / DEGRAD;
-    T CP, SP, CY_, SY;
-    sin_cos(PTAL, SP, CP);
-    sin_cos(YTAL, SY, CY_);
+    // The angles' sines and cosines come from trig (the same arguments, in[3] and in[4] / DEGRAD).
+    const T SP = lift(tr.SP, tr.CP, PTAL), CP = lift(tr.CP, -tr.SP, PTAL);
+    const T SY = lift(tr.SY, tr.CY, YTAL), CY_ = lift(tr.CY, -tr.SY, YTAL);
     const T inv_q = 1.0 / QBARS;
     const T ENGP = ENGPA * 1000.0 * inv_q, ENGS = ENGSA * 1000.0 * inv_q;  // thrust / QBARS
     const T CXENGP = ENGP * CP * CY_, CXENGS = ENGS * CP * CY_;
@@ -285,21 +238,25 @@ void bump_d(const BumpParams& b, double RAL, double RBETA, double& v, double& v_
 }
 double sign_of(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }  // d|x|/dx, 0 at 0
 
-Totals<double> aero_coeff_gradient(const ModelVariant& var, const double* c, const std::array<double, 5>& in,
-                                   double PB, double QB, double RB, AeroGradient& g, RateDerivatives& rate) {
+Totals<double> aero_coeff_gradient(const ModelVariant& var, const double* c, const double* H, const double* DH,
+                                   const std::array<double, 5>& in, double PB, double QB, double RB, double SA,
+                                   double CA, AeroGradient& g, RateDerivatives& rate) {
     namespace G = gen;
     constexpr double r = 1.0 / DEGRAD;  // d(rad)/d(deg)
-    const double RAL = in[0] * r, BETA = in[1], RBETA = BETA * r, RABET = std::abs(BETA) * r;
-    const double DELESR = in[2] * r, DRUDD = in[3], DDA = in[4], RARUD = std::abs(DRUDD) * r, DAILA = std::abs(DDA);
+    // The arguments exactly as aero_coeff forms them, so that this is the Jacobian of the very
+    // function rhs evaluates (the same pieces, to the bit).
+    const double RAL = in[0] / DEGRAD, BETA = in[1], RBETA = BETA / DEGRAD, RABET = std::abs(BETA) / DEGRAD;
+    const double DELESR = in[2] / DEGRAD, DRUDD = in[3], DDA = in[4], RARUD = std::abs(DRUDD) / DEGRAD;
+    const double DAILA = std::abs(DDA);
     const double DELEDD = 0.30 * DDA;
     const double sb = sign_of(BETA), sr = sign_of(DRUDD), sl = sign_of(DDA);
     double d[4];
     g.setZero();
 
     // Lift and drag (stability axes); z = CFZ1, x = CFX with partials in alpha and elevator.
-    const double z = G::CFZ1_d(c, RAL, DELESR, d), z_a = d[0] * r, z_e = d[1] * r;
+    const double z = G::CFZ1_hd(c, H, DH, RAL, DELESR, d), z_a = d[0] * r, z_e = d[1] * r;
     const double x1 = G::CFX1_d(c, z / CL_DIVISOR, d), x1_cl = d[0];
-    const double x2 = G::CFX2_d(c, RAL, DELESR, d), x2_a = d[0] * r, x2_e = d[1] * r;
+    const double x2 = G::CFX2_hd(c, H, DH, RAL, DELESR, d), x2_a = d[0] * r, x2_e = d[1] * r;
     const double x1_a = x1_cl * z_a / CL_DIVISOR, x1_e = x1_cl * z_e / CL_DIVISOR;
     static const double A1 = 20.0 / DEGRAD, A2 = 30.0 / DEGRAD;
     static const double BA = 2.0 / (-A1 * A1 * A1 + 3.0 * A1 * A2 * (A1 - A2) + A2 * A2 * A2);
@@ -317,12 +274,6 @@ Totals<double> aero_coeff_gradient(const ModelVariant& var, const double* c, con
         x_a = x1_a * w + x2_a * (1.0 - w) + (x1 - x2) * w_a;
         x_e = x1_e * w + x2_e * (1.0 - w);
     }
-    // Alpha's sine and cosine from RAL = alpha * (1/DEGRAD) as this function has always computed
-    // it; FUNX takes alpha / DEGRAD, which can differ by an ulp, so the two are not shared here:
-    // sharing them changed some located special points beyond the drift tolerances (README,
-    // findings), a change of bits rather than of substance but one the pinned baselines flag.
-    double SA, CA;
-    detail::sin_cos(RAL, SA, CA);
     Totals<double> out;
     out.CX = z * SA - x * CA;
     out.CZ = -(z * CA + x * SA);
@@ -333,14 +284,14 @@ Totals<double> aero_coeff_gradient(const ModelVariant& var, const double* c, con
 
     // Side force.
     {
-        const double y1 = G::CFY1_d(c, RAL, RABET, DELESR, d);
+        const double y1 = G::CFY1_hd(c, H, DH, RAL, RABET, DELESR, d);
         const double y1_a = d[0] * r, y1_b = d[1] * r * sb, y1_e = d[2] * r;
         const double eL = G::EPA02L_d(c, BETA, d), eL_b = d[0];
-        const double yda = G::CYDAD_d(c, RAL, d), yda_a = d[0] * r;
-        const double ydr = G::CYDRD_d(c, RAL, RARUD, d), ydr_a = d[0] * r, ydr_u = d[1] * r * sr;
-        const double ydt = G::CYDTD_d(c, RAL, DELESR, d), ydt_a = d[0] * r, ydt_e = d[1] * r;
-        const double yp = G::CFYP_d(c, RAL, d), yp_a = d[0] * r;
-        const double yr = G::CFYR_d(c, RAL, d), yr_a = d[0] * r;
+        const double yda = G::CYDAD_hd(c, H, DH, RAL, d), yda_a = d[0] * r;
+        const double ydr = G::CYDRD_hd(c, H, DH, RAL, RARUD, d), ydr_a = d[0] * r, ydr_u = d[1] * r * sr;
+        const double ydt = G::CYDTD_hd(c, H, DH, RAL, DELESR, d), ydt_a = d[0] * r, ydt_e = d[1] * r;
+        const double yp = G::CFYP_hd(c, H, DH, RAL, d), yp_a = d[0] * r;
+        const double yr = G::CFYR_hd(c, H, DH, RAL, d), yr_a = d[0] * r;
         double yb, yb_ral, yb_rbeta;
         bump_d(var.cyrb, RAL, RBETA, yb, yb_ral, yb_rbeta);
         const double kr = DRFLX5 * EPA43, kt = DTFLX5 * 0.30;
@@ -355,14 +306,14 @@ Totals<double> aero_coeff_gradient(const ModelVariant& var, const double* c, con
     }
     // Rolling moment.
     {
-        const double l1 = G::CML1_d(c, RAL, RABET, d), l1_a = d[0] * r, l1_b = d[1] * r * sb;
+        const double l1 = G::CML1_hd(c, H, DH, RAL, RABET, d), l1_a = d[0] * r, l1_b = d[1] * r * sb;
         const double eS = G::EPA02S_d(c, BETA, d), eS_b = d[0];
-        const double lda = G::CLDAD_d(c, RAL, DELESR, d), lda_a = d[0] * r, lda_e = d[1] * r;
-        const double ldr = G::CLDRD_d(c, RAL, RARUD, d), ldr_a = d[0] * r, ldr_u = d[1] * r * sr;
-        const double ldt = G::CLDTD_d(c, RAL, DELESR, d), ldt_a = d[0] * r, ldt_e = d[1] * r;
-        const double lp = G::CMLP_d(c, RAL, d), lp_a = d[0] * r;
-        const double lr = G::CMLR_d(c, RAL, d), lr_a = d[0] * r;
-        const double lb = G::DCLB_d(c, RAL, d), lb_a = d[0] * r;
+        const double lda = G::CLDAD_hd(c, H, DH, RAL, DELESR, d), lda_a = d[0] * r, lda_e = d[1] * r;
+        const double ldr = G::CLDRD_hd(c, H, DH, RAL, RARUD, d), ldr_a = d[0] * r, ldr_u = d[1] * r * sr;
+        const double ldt = G::CLDTD_hd(c, H, DH, RAL, DELESR, d), ldt_a = d[0] * r, ldt_e = d[1] * r;
+        const double lp = G::CMLP_hd(c, H, DH, RAL, d), lp_a = d[0] * r;
+        const double lr = G::CMLR_hd(c, H, DH, RAL, d), lr_a = d[0] * r;
+        const double lb = G::DCLB_hd(c, H, DH, RAL, d), lb_a = d[0] * r;
         const double kr = DRFLX1 * EPA43, kt = DTFLX1 * 0.30;
         out.CLM = l1 * eS + lda * DDA + ldr * (DRUDD * kr) + ldt * (DTFLX1 * DELEDD) + lp * PB + lr * RB + lb * BETA;
         g(3, kA) = l1_a * eS + lda_a * DDA + ldr_a * DRUDD * kr + ldt_a * DTFLX1 * DELEDD + lp_a * PB + lr_a * RB + lb_a * BETA;
@@ -377,14 +328,13 @@ Totals<double> aero_coeff_gradient(const ModelVariant& var, const double* c, con
     {
         double q, q_a;
         if (var.cmq == PitchDampingFit::mcdonnell_new) {
-            double dq;
-            cmmq_new(RAL * DEGRAD, q, dq);
-            q_a = dq;  // CMMQ_NEW takes alpha in degrees: d/d(alpha deg) directly
+            // CMMQ_NEW takes alpha in degrees: its slope is d/d(alpha deg) directly.
+            q = pitch_damping_new::value_and_slope(RAL * DEGRAD, q_a);
         } else {
-            q = G::CMMQ_OLD_d(c, RAL, d);
+            q = G::CMMQ_OLD_hd(c, H, DH, RAL, d);
             q_a = d[0] * r;
         }
-        const double m1 = G::CMM1_d(c, RAL, DELESR, d), m1_a = d[0] * r, m1_e = d[1] * r;
+        const double m1 = G::CMM1_hd(c, H, DH, RAL, DELESR, d), m1_a = d[0] * r, m1_e = d[1] * r;
         out.CMM = m1 + q * QB;
         g(4, kA) = m1_a + q_a * QB;
         g(4, kE) = m1_e;
@@ -392,14 +342,14 @@ Totals<double> aero_coeff_gradient(const ModelVariant& var, const double* c, con
     }
     // Yawing moment.
     {
-        const double n1 = G::CMN1_d(c, RAL, RABET, DELESR, d), n1_a = d[0] * r, n1_b = d[1] * r * sb, n1_e = d[2] * r;
+        const double n1 = G::CMN1_hd(c, H, DH, RAL, RABET, DELESR, d), n1_a = d[0] * r, n1_b = d[1] * r * sb, n1_e = d[2] * r;
         const double eS = G::EPA02S_d(c, BETA, d), eS_b = d[0];
-        const double nda = G::CNDAD_d(c, RAL, DAILA, d), nda_a = d[0] * r, nda_l = d[1] * sl;
-        const double ndr = G::CNDRD_d(c, RAL, RBETA, RARUD, DELESR, d);
+        const double nda = G::CNDAD_hd(c, H, DH, RAL, DAILA, d), nda_a = d[0] * r, nda_l = d[1] * sl;
+        const double ndr = G::CNDRD_hd(c, H, DH, RAL, RBETA, RARUD, DELESR, d);
         const double ndr_a = d[0] * r, ndr_b = d[1] * r, ndr_u = d[2] * r * sr, ndr_e = d[3] * r;
-        const double ndt = G::CNDTD_d(c, RAL, DELESR, d), ndt_a = d[0] * r, ndt_e = d[1] * r;
-        const double np = G::CMNP_d(c, RAL, d), np_a = d[0] * r;
-        const double nr = G::CMNR_d(c, RAL, d), nr_a = d[0] * r;
+        const double ndt = G::CNDTD_hd(c, H, DH, RAL, DELESR, d), ndt_a = d[0] * r, ndt_e = d[1] * r;
+        const double np = G::CMNP_hd(c, H, DH, RAL, d), np_a = d[0] * r;
+        const double nr = G::CMNR_hd(c, H, DH, RAL, d), nr_a = d[0] * r;
         double nb, nb_ral, nb_rbeta;
         bump_d(var.cnrb, RAL, RBETA, nb, nb_ral, nb_rbeta);
         double fc = 1.0, fc_e = 0.0;  // the cndr_corrected variant's factor on CNDRD and its slope
@@ -442,38 +392,25 @@ RateGroups rate_groups(const std::array<double, 8>& U) {
     return {U[kRollRate] * BWING * half_over_v, U[kPitchRate] * CWING * half_over_v, U[kYawRate] * BWING * half_over_v};
 }
 
-// The sines and cosines of the four state angles, computed once per evaluation: alpha's are used
-// by the coefficients (the body-axis rotation) and by FUNX. The argument is the same expression
-// in both (U[0] / DEGRAD), so sharing it changes no bit.
-struct StateTrig {
-    double SA, CA, SB, CB, STHE, CTHE, SPHI, CPHI;
-};
-StateTrig state_trig(const std::array<double, 8>& U) {
-    StateTrig t;
-    detail::sin_cos(U[kAlphaDeg] / DEGRAD, t.SA, t.CA);
-    detail::sin_cos(U[kBetaDeg] / DEGRAD, t.SB, t.CB);
-    detail::sin_cos(U[kThetaDeg] / DEGRAD, t.STHE, t.CTHE);
-    detail::sin_cos(U[kPhiDeg] / DEGRAD, t.SPHI, t.CPHI);
-    return t;
-}
-
-Totals<double> coeff(const ModelVariant& var, const double* c, const std::array<double, 8>& U, const std::array<double, 8>& PAR,
-                     const StateTrig& tr) {
+Totals<double> coeff(const ModelVariant& var, const double* c, const double* H, const std::array<double, 8>& U,
+                     const std::array<double, 8>& PAR, const Trig& tr) {
     const RateGroups g = rate_groups(U);
-    const auto a = aero_coeff(var, c, gather<double>(kAeroInputs, U, PAR), g.PB, g.QB, g.RB, tr.SA, tr.CA);
-    const auto t = thrust_coeff(var, gather<double>(kThrustInputs, U, PAR));
+    const auto a = aero_coeff(var, c, H, gather<double>(kAeroInputs, U, PAR), g.PB, g.QB, g.RB, tr.SA, tr.CA);
+    const auto t = thrust_coeff(var, gather<double>(kThrustInputs, U, PAR), tr);
     return {a.CX + t.CX, a.CY + t.CY, a.CZ + t.CZ, a.CLM + t.CLM, a.CMM + t.CMM, a.CNM + t.CNM};
 }
 
 // The coefficients and their gradients with respect to the 16 inputs (rows CX..CNM).
 using CoefficientGradients = Eigen::Matrix<double, 6, 16>;
 Totals<double> coeff_with_gradients(const ModelVariant& var, const double* c, const std::array<double, 8>& U,
-                                    const std::array<double, 8>& PAR, CoefficientGradients& dC) {
+                                    const std::array<double, 8>& PAR, const double* H, const double* DH, const Trig& tr,
+                                    CoefficientGradients& dC) {
     const RateGroups g = rate_groups(U);
     RateDerivatives rd;
     AeroGradient ga;
-    const auto a = aero_coeff_gradient(var, c, gather<double>(kAeroInputs, U, PAR), g.PB, g.QB, g.RB, ga, rd);
-    const auto t = thrust_coeff(var, gather<ThrustDual>(kThrustInputs, U, PAR));
+    const auto a = aero_coeff_gradient(var, c, H, DH, gather<double>(kAeroInputs, U, PAR), g.PB, g.QB, g.RB, tr.SA,
+                                       tr.CA, ga, rd);
+    const auto t = thrust_coeff(var, gather<ThrustDual>(kThrustInputs, U, PAR), tr);
     dC.setZero();
     const ThrustDual* td[6] = {&t.CX, &t.CY, &t.CZ, &t.CLM, &t.CMM, &t.CNM};
     for (int r = 0; r < 6; ++r) {
@@ -502,7 +439,7 @@ Totals<double> coeff_with_gradients(const ModelVariant& var, const double* c, co
 struct EomTerms {
     double V, P, Q, R, CA, SA, CB, SB, CTHE, STHE, CPHI, SPHI, V2, K1V, G_V, ax, ay, az, TTHE;
 };
-EomTerms eom_terms(const std::array<double, 8>& U, const Totals<double>& C, const StateTrig& tr) {
+EomTerms eom_terms(const std::array<double, 8>& U, const Totals<double>& C, const Trig& tr) {
     EomTerms t;
     t.V = U[7] * 1000.0;
     t.P = U[2], t.Q = U[3], t.R = U[4];
@@ -535,7 +472,7 @@ std::array<double, 8> funx(const std::array<double, 8>& U, const Totals<double>&
 // FUNX and its Jacobian. dF/dU with the coefficients held (written out by hand from the lines
 // of funx) plus dF/dC times the coefficients' gradients. The alpha, beta, theta, phi states are
 // in degrees (a factor 1/DEGRAD on their derivatives), V/1000 in thousands (a factor 1000).
-std::array<double, 8> funx_with_jacobian(const std::array<double, 8>& U, const Totals<double>& C, const StateTrig& tr,
+std::array<double, 8> funx_with_jacobian(const std::array<double, 8>& U, const Totals<double>& C, const Trig& tr,
                                          const CoefficientGradients& dC, Eigen::Matrix<double, 8, 16>& J) {
     const EomTerms t = eom_terms(U, C, tr);
     const std::array<double, 8> F = funx(U, C, t);
@@ -611,14 +548,19 @@ std::array<double, 8> funx_with_jacobian(const std::array<double, 8>& U, const T
     Au(2, kThetaDeg) = az_th * deg;
     Au(2, kPhiDeg) = az_ph * deg;
     Au(2, kSpeedKfps) = az_V * kfps;
-    Fu += Fa.lazyProduct(Au);  // small fixed sizes: coefficient-based, not Eigen's blocked GEMM
-
     // dF/dC: through ax, ay, az (K1 V per unit CX, CY, CZ), and the moment equations' own
-    // CLM, CMM, CNM terms (rows 3-5), written out rather than as a mostly-zero 8x6 product.
-    J = Fa.lazyProduct(K1V * dC.topRows<3>());
-    J.row(2) += (K14 * V2) * (dC.row(3) + K7 * dC.row(5));
-    J.row(3) += (K8 * V2) * dC.row(4);
-    J.row(4) += (K17 * V2) * (K5 * dC.row(3) + dC.row(5));
+    // CLM, CMM, CNM terms (rows 3-5), written out rather than as mostly-zero products: only
+    // F1, F2 and F8 (rows 0, 1, 7 of Fa) depend on ax, ay, az, and F6, F7 on no coefficient.
+    const Eigen::Matrix<double, 3, 16> dA = K1V * dC.topRows<3>();  // d(ax, ay, az)/d(inputs)
+    J.row(2) = (K14 * V2) * (dC.row(3) + K7 * dC.row(5));
+    J.row(3) = (K8 * V2) * dC.row(4);
+    J.row(4) = (K17 * V2) * (K5 * dC.row(3) + dC.row(5));
+    J.row(5).setZero();
+    J.row(6).setZero();
+    for (const int i : {0, 1, 7}) {
+        J.row(i) = Fa(i, 0) * dA.row(0) + Fa(i, 1) * dA.row(1) + Fa(i, 2) * dA.row(2);
+        Fu.row(i) += Fa(i, 0) * Au.row(0) + Fa(i, 1) * Au.row(1) + Fa(i, 2) * Au.row(2);
+    }
     J.leftCols<8>() += Fu;
     return F;
 }
@@ -632,6 +574,7 @@ Coefficients as_coefficients(const Totals<T>& t) {
 
 FastModel::FastModel(ModelVariant variant) : variant_(std::move(variant)) {
     generated::expand_literals(variant_.literals.data(), expanded_.data());
+    alpha_polynomials_ = std::make_shared<const AlphaPolynomials>(expanded_.data());
 }
 
 namespace {
@@ -644,8 +587,13 @@ std::array<double, 8> to_array(const Eigen::Matrix<double, 8, 1>& v) {
 
 StateVector FastModel::rhs(const StateVector& u, const ParamVector& p, Coefficients* coefficients) const {
     const std::array<double, 8> U = to_array(u), PAR = to_array(p);
-    const StateTrig tr = state_trig(U);
-    const Totals<double> C = coeff(variant_, expanded_.data(), U, PAR, tr);
+    // The alpha polynomials first, then the trigonometry: the two longest chains of the evaluation,
+    // started in this order, overlap best (measured: about 10 ns an evaluation against the other
+    // order). RAL as aero_coeff forms it.
+    alignas(32) double H[AlphaPolynomials::kValues];
+    alpha_polynomials_->evaluate(U[kAlphaDeg] / DEGRAD, H);
+    const Trig tr = trig(U, PAR);
+    const Totals<double> C = coeff(variant_, expanded_.data(), H, U, PAR, tr);
     if (coefficients) *coefficients = as_coefficients(C);
     return StateVector(funx(U, C, eom_terms(U, C, tr)).data());
 }
@@ -654,8 +602,10 @@ StateVector FastModel::rhs_and_jacobians(const StateVector& u, const ParamVector
                                          Coefficients* coefficients) const {
     const std::array<double, 8> U = to_array(u), PAR = to_array(p);
     CoefficientGradients dC;
-    const StateTrig tr = state_trig(U);
-    const Totals<double> C = coeff_with_gradients(variant_, expanded_.data(), U, PAR, dC);
+    alignas(32) double H[AlphaPolynomials::kValues], DH[AlphaPolynomials::kValues];
+    alpha_polynomials_->evaluate_with_slopes(U[kAlphaDeg] / DEGRAD, H, DH);  // first, as in rhs
+    const Trig tr = trig(U, PAR);
+    const Totals<double> C = coeff_with_gradients(variant_, expanded_.data(), U, PAR, H, DH, tr, dC);
     if (coefficients) *coefficients = as_coefficients(C);
     Eigen::Matrix<double, 8, 16> J;
     const auto F = funx_with_jacobian(U, C, tr, dC, J);

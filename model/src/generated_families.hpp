@@ -3,7 +3,10 @@
 #pragma once
 
 // The fast form's polynomial families: Horner evaluation with exact partial derivatives.
-// NAME(E, args) returns the value; NAME_d(E, args, d) also writes d[i] = dNAME/d(args[i]).
+// NAME(E, args) returns the value; NAME_d(E, args, d) also writes d[i] = dNAME/d(args[i]);
+// NAME_h(E, H, args) and NAME_hd(E, H, DH, args, d) are NAME and NAME_d with their alpha
+// polynomials and their slopes read from the batches H and DH (AlphaPolynomials, the same
+// Horner steps: bit-identical to NAME and NAME_d).
 // E is the variant's literal table re-expanded about each piece's middle (expand_literals in
 // generated_slots.hpp), so double Horner keeps full precision. Piece tests are the
 // listing's, rewritten so that the double comparison equals the exact decimal one.
@@ -34,6 +37,23 @@ F15_FAMILY double CFZ1_d([[maybe_unused]] const double* E, double RAL, double DE
     [[maybe_unused]] const double x = RAL - (0.610865);
     const double h0 = E[0] + x*(E[1] + x*(E[2] + x*(E[3] + x*(E[4]))));
     const double dh0 = E[1] + x*(2.0*E[2] + x*(3.0*E[3] + x*(4.0*E[4])));
+    const double h1 = E[5];
+    const double h2 = E[6];
+    d[0] = dh0;
+    d[1] = h1 + h2*2.0*DELESR;
+    return h0 + h1*DELESR + h2*DELESR*DELESR;
+}
+
+F15_FAMILY double CFZ1_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL, double DELESR) {
+    const double h0 = H[25];
+    const double h1 = E[5];
+    const double h2 = E[6];
+    return h0 + h1*DELESR + h2*DELESR*DELESR;
+}
+
+F15_FAMILY double CFZ1_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double DELESR, double* d) {
+    const double h0 = H[25];
+    const double dh0 = DH[25];
     const double h1 = E[5];
     const double h2 = E[6];
     d[0] = dh0;
@@ -74,6 +94,23 @@ F15_FAMILY double CFX2_d([[maybe_unused]] const double* E, double RAL, double DE
     return h0 + h1*DELESR + h2*DELESR*DELESR;
 }
 
+F15_FAMILY double CFX2_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL, double DELESR) {
+    const double h0 = H[26];
+    const double h1 = E[17];
+    const double h2 = E[18];
+    return h0 + h1*DELESR + h2*DELESR*DELESR;
+}
+
+F15_FAMILY double CFX2_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double DELESR, double* d) {
+    const double h0 = H[26];
+    const double dh0 = DH[26];
+    const double h1 = E[17];
+    const double h2 = E[18];
+    d[0] = dh0;
+    d[1] = h1 + h2*2.0*DELESR;
+    return h0 + h1*DELESR + h2*DELESR*DELESR;
+}
+
 F15_FAMILY double CFY1([[maybe_unused]] const double* E, double RAL, double RABET, double DELESR) {
     [[maybe_unused]] const double x = RAL - (0.610865);
     const double h0 = E[19] + x*(E[20] + x*(E[21] + x*(E[22] + x*(E[23] + x*(E[24] + x*(E[25]))))));
@@ -92,6 +129,30 @@ F15_FAMILY double CFY1_d([[maybe_unused]] const double* E, double RAL, double RA
     const double dh1 = E[27];
     const double h2 = E[28] + x*(E[29]);
     const double dh2 = E[29];
+    const double h3 = E[30];
+    const double h4 = E[31];
+    d[0] = dh0 + dh1*DELESR + dh2*RABET;
+    d[1] = h2 + h3*DELESR + h4*2.0*RABET;
+    d[2] = h1 + h3*RABET;
+    return h0 + h1*DELESR + h2*RABET + h3*RABET*DELESR + h4*RABET*RABET;
+}
+
+F15_FAMILY double CFY1_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL, double RABET, double DELESR) {
+    const double h0 = H[20];
+    const double h1 = H[45];
+    const double h2 = H[46];
+    const double h3 = E[30];
+    const double h4 = E[31];
+    return h0 + h1*DELESR + h2*RABET + h3*RABET*DELESR + h4*RABET*RABET;
+}
+
+F15_FAMILY double CFY1_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double RABET, double DELESR, double* d) {
+    const double h0 = H[20];
+    const double dh0 = DH[20];
+    const double h1 = H[45];
+    const double dh1 = DH[45];
+    const double h2 = H[46];
+    const double dh2 = DH[46];
     const double h3 = E[30];
     const double h4 = E[31];
     d[0] = dh0 + dh1*DELESR + dh2*RABET;
@@ -136,6 +197,44 @@ F15_FAMILY double CFYP_d([[maybe_unused]] const double* E, double RAL, double* d
     }
     if ((RAL > 0.610865)) {
         [[maybe_unused]] const double x = RAL - (1.090831);
+        const double h0 = E[46];
+        d[0] = 0.0;
+        return h0;
+    }
+    for (int i = 0; i < 1; ++i) d[i] = std::numeric_limits<double>::quiet_NaN();
+    return std::numeric_limits<double>::quiet_NaN();
+}
+
+F15_FAMILY double CFYP_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL) {
+    if ((RAL <= 0.52359998)) {
+        const double h0 = H[0];
+        return h0;
+    }
+    if ((RAL > 0.52359998) && (RAL <= 0.610865)) {
+        const double h0 = H[27];
+        return h0;
+    }
+    if ((RAL > 0.610865)) {
+        const double h0 = E[46];
+        return h0;
+    }
+    return std::numeric_limits<double>::quiet_NaN();
+}
+
+F15_FAMILY double CFYP_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double* d) {
+    if ((RAL <= 0.52359998)) {
+        const double h0 = H[0];
+        const double dh0 = DH[0];
+        d[0] = dh0;
+        return h0;
+    }
+    if ((RAL > 0.52359998) && (RAL <= 0.610865)) {
+        const double h0 = H[27];
+        const double dh0 = DH[27];
+        d[0] = dh0;
+        return h0;
+    }
+    if ((RAL > 0.610865)) {
         const double h0 = E[46];
         d[0] = 0.0;
         return h0;
@@ -211,6 +310,63 @@ F15_FAMILY double CFYR_d([[maybe_unused]] const double* E, double RAL, double* d
     return std::numeric_limits<double>::quiet_NaN();
 }
 
+F15_FAMILY double CFYR_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL) {
+    if ((RAL < -0.06981)) {
+        const double h0 = E[47];
+        return h0;
+    }
+    if ((RAL >= -0.06981) && (RAL < 0.0)) {
+        const double h0 = H[28];
+        return h0;
+    }
+    if ((RAL >= 0.0) && (RAL < 0.523599)) {
+        const double h0 = H[13];
+        return h0;
+    }
+    if ((RAL >= 0.523599) && (RAL < 0.61087)) {
+        const double h0 = H[29];
+        return h0;
+    }
+    if ((RAL >= 0.61087)) {
+        const double h0 = E[64];
+        return h0;
+    }
+    return std::numeric_limits<double>::quiet_NaN();
+}
+
+F15_FAMILY double CFYR_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double* d) {
+    if ((RAL < -0.06981)) {
+        const double h0 = E[47];
+        d[0] = 0.0;
+        return h0;
+    }
+    if ((RAL >= -0.06981) && (RAL < 0.0)) {
+        const double h0 = H[28];
+        const double dh0 = DH[28];
+        d[0] = dh0;
+        return h0;
+    }
+    if ((RAL >= 0.0) && (RAL < 0.523599)) {
+        const double h0 = H[13];
+        const double dh0 = DH[13];
+        d[0] = dh0;
+        return h0;
+    }
+    if ((RAL >= 0.523599) && (RAL < 0.61087)) {
+        const double h0 = H[29];
+        const double dh0 = DH[29];
+        d[0] = dh0;
+        return h0;
+    }
+    if ((RAL >= 0.61087)) {
+        const double h0 = E[64];
+        d[0] = 0.0;
+        return h0;
+    }
+    for (int i = 0; i < 1; ++i) d[i] = std::numeric_limits<double>::quiet_NaN();
+    return std::numeric_limits<double>::quiet_NaN();
+}
+
 F15_FAMILY double CYDAD([[maybe_unused]] const double* E, double RAL) {
     if ((RAL <= 0.55851)) {  // listing: RAL .LT. 0.55851
         [[maybe_unused]] const double x = RAL - (0.104722);
@@ -256,6 +412,45 @@ F15_FAMILY double CYDAD_d([[maybe_unused]] const double* E, double RAL, double* 
     return std::numeric_limits<double>::quiet_NaN();
 }
 
+F15_FAMILY double CYDAD_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL) {
+    if ((RAL <= 0.55851)) {
+        const double h0 = H[7];
+        return h0;
+    }
+    if ((RAL > 0.55851) && (RAL < 0.61087)) {
+        const double h0 = H[30];
+        return h0;
+    }
+    if ((RAL >= 0.61087)) {
+        const double h0 = H[1];
+        return h0;
+    }
+    return std::numeric_limits<double>::quiet_NaN();
+}
+
+F15_FAMILY double CYDAD_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double* d) {
+    if ((RAL <= 0.55851)) {
+        const double h0 = H[7];
+        const double dh0 = DH[7];
+        d[0] = dh0;
+        return h0;
+    }
+    if ((RAL > 0.55851) && (RAL < 0.61087)) {
+        const double h0 = H[30];
+        const double dh0 = DH[30];
+        d[0] = dh0;
+        return h0;
+    }
+    if ((RAL >= 0.61087)) {
+        const double h0 = H[1];
+        const double dh0 = DH[1];
+        d[0] = dh0;
+        return h0;
+    }
+    for (int i = 0; i < 1; ++i) d[i] = std::numeric_limits<double>::quiet_NaN();
+    return std::numeric_limits<double>::quiet_NaN();
+}
+
 F15_FAMILY double CYDRD([[maybe_unused]] const double* E, double RAL, double RARUD) {
     [[maybe_unused]] const double x = RAL - (0.610865);
     const double h0 = E[88] + x*(E[89] + x*(E[90] + x*(E[91] + x*(E[92] + x*(E[93] + x*(E[94] + x*(E[95])))))));
@@ -271,6 +466,26 @@ F15_FAMILY double CYDRD_d([[maybe_unused]] const double* E, double RAL, double R
     const double dh0 = E[89] + x*(2.0*E[90] + x*(3.0*E[91] + x*(4.0*E[92] + x*(5.0*E[93] + x*(6.0*E[94] + x*(7.0*E[95]))))));
     const double h1 = E[96] + x*(E[97]);
     const double dh1 = E[97];
+    const double h2 = E[98];
+    const double h3 = E[99];
+    d[0] = dh0 + dh1*RARUD;
+    d[1] = h1 + h2*2.0*RARUD + h3*3.0*RARUD*RARUD;
+    return h0 + h1*RARUD + h2*RARUD*RARUD + h3*RARUD*RARUD*RARUD;
+}
+
+F15_FAMILY double CYDRD_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL, double RARUD) {
+    const double h0 = H[14];
+    const double h1 = H[47];
+    const double h2 = E[98];
+    const double h3 = E[99];
+    return h0 + h1*RARUD + h2*RARUD*RARUD + h3*RARUD*RARUD*RARUD;
+}
+
+F15_FAMILY double CYDRD_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double RARUD, double* d) {
+    const double h0 = H[14];
+    const double dh0 = DH[14];
+    const double h1 = H[47];
+    const double dh1 = DH[47];
     const double h2 = E[98];
     const double h3 = E[99];
     d[0] = dh0 + dh1*RARUD;
@@ -306,6 +521,32 @@ F15_FAMILY double CYDTD_d([[maybe_unused]] const double* E, double RAL, double D
     return h0 + h1*DELESR + h2*DELESR*DELESR + h3*DELESR*DELESR*DELESR + h4*DELESR*DELESR*DELESR*DELESR + h5*DELESR*DELESR*DELESR*DELESR*DELESR;
 }
 
+F15_FAMILY double CYDTD_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL, double DELESR) {
+    const double h0 = H[8];
+    const double h1 = H[31];
+    const double h2 = H[40];
+    const double h3 = H[48];
+    const double h4 = E[118];
+    const double h5 = E[119];
+    return h0 + h1*DELESR + h2*DELESR*DELESR + h3*DELESR*DELESR*DELESR + h4*DELESR*DELESR*DELESR*DELESR + h5*DELESR*DELESR*DELESR*DELESR*DELESR;
+}
+
+F15_FAMILY double CYDTD_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double DELESR, double* d) {
+    const double h0 = H[8];
+    const double dh0 = DH[8];
+    const double h1 = H[31];
+    const double dh1 = DH[31];
+    const double h2 = H[40];
+    const double dh2 = DH[40];
+    const double h3 = H[48];
+    const double dh3 = DH[48];
+    const double h4 = E[118];
+    const double h5 = E[119];
+    d[0] = dh0 + dh1*DELESR + dh2*DELESR*DELESR + dh3*DELESR*DELESR*DELESR;
+    d[1] = h1 + h2*2.0*DELESR + h3*3.0*DELESR*DELESR + h4*4.0*DELESR*DELESR*DELESR + h5*5.0*DELESR*DELESR*DELESR*DELESR;
+    return h0 + h1*DELESR + h2*DELESR*DELESR + h3*DELESR*DELESR*DELESR + h4*DELESR*DELESR*DELESR*DELESR + h5*DELESR*DELESR*DELESR*DELESR*DELESR;
+}
+
 F15_FAMILY double CML1([[maybe_unused]] const double* E, double RAL, double RABET) {
     [[maybe_unused]] const double x = RAL - (0.610865);
     const double h0 = E[120] + x*(E[121] + x*(E[122] + x*(E[123] + x*(E[124] + x*(E[125] + x*(E[126] + x*(E[127])))))));
@@ -321,6 +562,26 @@ F15_FAMILY double CML1_d([[maybe_unused]] const double* E, double RAL, double RA
     const double dh0 = E[121] + x*(2.0*E[122] + x*(3.0*E[123] + x*(4.0*E[124] + x*(5.0*E[125] + x*(6.0*E[126] + x*(7.0*E[127]))))));
     const double h1 = E[128] + x*(E[129]);
     const double dh1 = E[129];
+    const double h2 = E[130];
+    const double h3 = E[131];
+    d[0] = dh0 + dh1*RABET;
+    d[1] = h1 + h2*2.0*RABET + h3*3.0*RABET*RABET;
+    return h0 + h1*RABET + h2*RABET*RABET + h3*RABET*RABET*RABET;
+}
+
+F15_FAMILY double CML1_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL, double RABET) {
+    const double h0 = H[15];
+    const double h1 = H[49];
+    const double h2 = E[130];
+    const double h3 = E[131];
+    return h0 + h1*RABET + h2*RABET*RABET + h3*RABET*RABET*RABET;
+}
+
+F15_FAMILY double CML1_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double RABET, double* d) {
+    const double h0 = H[15];
+    const double dh0 = DH[15];
+    const double h1 = H[49];
+    const double dh1 = DH[49];
     const double h2 = E[130];
     const double h3 = E[131];
     d[0] = dh0 + dh1*RABET;
@@ -373,6 +634,45 @@ F15_FAMILY double CMLP_d([[maybe_unused]] const double* E, double RAL, double* d
     return std::numeric_limits<double>::quiet_NaN();
 }
 
+F15_FAMILY double CMLP_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL) {
+    if ((RAL <= 0.29671)) {
+        const double h0 = H[9];
+        return h0;
+    }
+    if ((RAL > 0.29671) && (RAL <= 0.34907)) {
+        const double h0 = H[32];
+        return h0;
+    }
+    if ((RAL > 0.34907)) {
+        const double h0 = H[24];
+        return h0;
+    }
+    return std::numeric_limits<double>::quiet_NaN();
+}
+
+F15_FAMILY double CMLP_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double* d) {
+    if ((RAL <= 0.29671)) {
+        const double h0 = H[9];
+        const double dh0 = DH[9];
+        d[0] = dh0;
+        return h0;
+    }
+    if ((RAL > 0.29671) && (RAL <= 0.34907)) {
+        const double h0 = H[32];
+        const double dh0 = DH[32];
+        d[0] = dh0;
+        return h0;
+    }
+    if ((RAL > 0.34907)) {
+        const double h0 = H[24];
+        const double dh0 = DH[24];
+        d[0] = dh0;
+        return h0;
+    }
+    for (int i = 0; i < 1; ++i) d[i] = std::numeric_limits<double>::quiet_NaN();
+    return std::numeric_limits<double>::quiet_NaN();
+}
+
 F15_FAMILY double CMLR([[maybe_unused]] const double* E, double RAL) {
     if ((RAL <= 0.7854)) {  // listing: RAL .LT. 0.7854
         [[maybe_unused]] const double x = RAL - (0.218167);
@@ -418,6 +718,45 @@ F15_FAMILY double CMLR_d([[maybe_unused]] const double* E, double RAL, double* d
     return std::numeric_limits<double>::quiet_NaN();
 }
 
+F15_FAMILY double CMLR_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL) {
+    if ((RAL <= 0.7854)) {
+        const double h0 = H[10];
+        return h0;
+    }
+    if ((RAL > 0.7854) && (RAL <= 0.87266)) {
+        const double h0 = H[33];
+        return h0;
+    }
+    if ((RAL > 0.87266)) {
+        const double h0 = H[2];
+        return h0;
+    }
+    return std::numeric_limits<double>::quiet_NaN();
+}
+
+F15_FAMILY double CMLR_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double* d) {
+    if ((RAL <= 0.7854)) {
+        const double h0 = H[10];
+        const double dh0 = DH[10];
+        d[0] = dh0;
+        return h0;
+    }
+    if ((RAL > 0.7854) && (RAL <= 0.87266)) {
+        const double h0 = H[33];
+        const double dh0 = DH[33];
+        d[0] = dh0;
+        return h0;
+    }
+    if ((RAL > 0.87266)) {
+        const double h0 = H[2];
+        const double dh0 = DH[2];
+        d[0] = dh0;
+        return h0;
+    }
+    for (int i = 0; i < 1; ++i) d[i] = std::numeric_limits<double>::quiet_NaN();
+    return std::numeric_limits<double>::quiet_NaN();
+}
+
 F15_FAMILY double CLDAD([[maybe_unused]] const double* E, double RAL, double DELESR) {
     [[maybe_unused]] const double x = RAL - (0.610865);
     const double h0 = E[174] + x*(E[175] + x*(E[176] + x*(E[177] + x*(E[178] + x*(E[179] + x*(E[180] + x*(E[181])))))));
@@ -431,6 +770,22 @@ F15_FAMILY double CLDAD_d([[maybe_unused]] const double* E, double RAL, double D
     const double dh0 = E[175] + x*(2.0*E[176] + x*(3.0*E[177] + x*(4.0*E[178] + x*(5.0*E[179] + x*(6.0*E[180] + x*(7.0*E[181]))))));
     const double h1 = E[182] + x*(E[183]);
     const double dh1 = E[183];
+    d[0] = dh0 + dh1*DELESR;
+    d[1] = h1;
+    return h0 + h1*DELESR;
+}
+
+F15_FAMILY double CLDAD_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL, double DELESR) {
+    const double h0 = H[16];
+    const double h1 = H[50];
+    return h0 + h1*DELESR;
+}
+
+F15_FAMILY double CLDAD_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double DELESR, double* d) {
+    const double h0 = H[16];
+    const double dh0 = DH[16];
+    const double h1 = H[50];
+    const double dh1 = DH[50];
     d[0] = dh0 + dh1*DELESR;
     d[1] = h1;
     return h0 + h1*DELESR;
@@ -451,6 +806,26 @@ F15_FAMILY double CLDRD_d([[maybe_unused]] const double* E, double RAL, double R
     const double dh0 = E[185] + x*(2.0*E[186] + x*(3.0*E[187] + x*(4.0*E[188] + x*(5.0*E[189] + x*(6.0*E[190] + x*(7.0*E[191]))))));
     const double h1 = E[192] + x*(E[193]);
     const double dh1 = E[193];
+    const double h2 = E[194];
+    const double h3 = E[195];
+    d[0] = dh0 + dh1*RARUD;
+    d[1] = h1 + h2*2.0*RARUD + h3*3.0*RARUD*RARUD;
+    return h0 + h1*RARUD + h2*RARUD*RARUD + h3*RARUD*RARUD*RARUD;
+}
+
+F15_FAMILY double CLDRD_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL, double RARUD) {
+    const double h0 = H[17];
+    const double h1 = H[51];
+    const double h2 = E[194];
+    const double h3 = E[195];
+    return h0 + h1*RARUD + h2*RARUD*RARUD + h3*RARUD*RARUD*RARUD;
+}
+
+F15_FAMILY double CLDRD_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double RARUD, double* d) {
+    const double h0 = H[17];
+    const double dh0 = DH[17];
+    const double h1 = H[51];
+    const double dh1 = DH[51];
     const double h2 = E[194];
     const double h3 = E[195];
     d[0] = dh0 + dh1*RARUD;
@@ -479,6 +854,32 @@ F15_FAMILY double CLDTD_d([[maybe_unused]] const double* E, double RAL, double D
     const double dh2 = E[210] + x*(2.0*E[211]);
     const double h3 = E[212] + x*(E[213]);
     const double dh3 = E[213];
+    const double h4 = E[214];
+    const double h5 = E[215];
+    d[0] = dh0 + dh1*DELESR + dh2*DELESR*DELESR + dh3*DELESR*DELESR*DELESR;
+    d[1] = h1 + h2*2.0*DELESR + h3*3.0*DELESR*DELESR + h4*4.0*DELESR*DELESR*DELESR + h5*5.0*DELESR*DELESR*DELESR*DELESR;
+    return h0 + h1*DELESR + h2*DELESR*DELESR + h3*DELESR*DELESR*DELESR + h4*DELESR*DELESR*DELESR*DELESR + h5*DELESR*DELESR*DELESR*DELESR*DELESR;
+}
+
+F15_FAMILY double CLDTD_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL, double DELESR) {
+    const double h0 = H[11];
+    const double h1 = H[34];
+    const double h2 = H[41];
+    const double h3 = H[52];
+    const double h4 = E[214];
+    const double h5 = E[215];
+    return h0 + h1*DELESR + h2*DELESR*DELESR + h3*DELESR*DELESR*DELESR + h4*DELESR*DELESR*DELESR*DELESR + h5*DELESR*DELESR*DELESR*DELESR*DELESR;
+}
+
+F15_FAMILY double CLDTD_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double DELESR, double* d) {
+    const double h0 = H[11];
+    const double dh0 = DH[11];
+    const double h1 = H[34];
+    const double dh1 = DH[34];
+    const double h2 = H[41];
+    const double dh2 = DH[41];
+    const double h3 = H[52];
+    const double dh3 = DH[52];
     const double h4 = E[214];
     const double h5 = E[215];
     d[0] = dh0 + dh1*DELESR + dh2*DELESR*DELESR + dh3*DELESR*DELESR*DELESR;
@@ -529,6 +930,43 @@ F15_FAMILY double DCLB_d([[maybe_unused]] const double* E, double RAL, double* d
     return std::numeric_limits<double>::quiet_NaN();
 }
 
+F15_FAMILY double DCLB_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL) {
+    if ((RAL < 0.0)) {
+        const double h0 = E[216];
+        return h0;
+    }
+    if ((RAL >= 0.0) && (RAL < 0.209434)) {
+        const double h0 = H[35];
+        return h0;
+    }
+    if ((RAL >= 0.209434)) {
+        const double h0 = E[221];
+        return h0;
+    }
+    return std::numeric_limits<double>::quiet_NaN();
+}
+
+F15_FAMILY double DCLB_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double* d) {
+    if ((RAL < 0.0)) {
+        const double h0 = E[216];
+        d[0] = 0.0;
+        return h0;
+    }
+    if ((RAL >= 0.0) && (RAL < 0.209434)) {
+        const double h0 = H[35];
+        const double dh0 = DH[35];
+        d[0] = dh0;
+        return h0;
+    }
+    if ((RAL >= 0.209434)) {
+        const double h0 = E[221];
+        d[0] = 0.0;
+        return h0;
+    }
+    for (int i = 0; i < 1; ++i) d[i] = std::numeric_limits<double>::quiet_NaN();
+    return std::numeric_limits<double>::quiet_NaN();
+}
+
 F15_FAMILY double CMM1([[maybe_unused]] const double* E, double RAL, double DELESR) {
     [[maybe_unused]] const double x = RAL - (0.610865);
     const double h0 = E[222] + x*(E[223] + x*(E[224] + x*(E[225] + x*(E[226] + x*(E[227] + x*(E[228] + x*(E[229])))))));
@@ -544,6 +982,26 @@ F15_FAMILY double CMM1_d([[maybe_unused]] const double* E, double RAL, double DE
     const double dh0 = E[223] + x*(2.0*E[224] + x*(3.0*E[225] + x*(4.0*E[226] + x*(5.0*E[227] + x*(6.0*E[228] + x*(7.0*E[229]))))));
     const double h1 = E[230] + x*(E[231]);
     const double dh1 = E[231];
+    const double h2 = E[232];
+    const double h3 = E[233];
+    d[0] = dh0 + dh1*DELESR;
+    d[1] = h1 + h2*2.0*DELESR + h3*3.0*DELESR*DELESR;
+    return h0 + h1*DELESR + h2*DELESR*DELESR + h3*DELESR*DELESR*DELESR;
+}
+
+F15_FAMILY double CMM1_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL, double DELESR) {
+    const double h0 = H[18];
+    const double h1 = H[53];
+    const double h2 = E[232];
+    const double h3 = E[233];
+    return h0 + h1*DELESR + h2*DELESR*DELESR + h3*DELESR*DELESR*DELESR;
+}
+
+F15_FAMILY double CMM1_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double DELESR, double* d) {
+    const double h0 = H[18];
+    const double dh0 = DH[18];
+    const double h1 = H[53];
+    const double dh1 = DH[53];
     const double h2 = E[232];
     const double h3 = E[233];
     d[0] = dh0 + dh1*DELESR;
@@ -596,6 +1054,45 @@ F15_FAMILY double CMMQ_OLD_d([[maybe_unused]] const double* E, double RAL, doubl
     return std::numeric_limits<double>::quiet_NaN();
 }
 
+F15_FAMILY double CMMQ_OLD_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL) {
+    if ((RAL < 0.25307)) {
+        const double h0 = H[3];
+        return h0;
+    }
+    if ((RAL >= 0.25307) && (RAL <= 0.29671)) {
+        const double h0 = H[36];
+        return h0;
+    }
+    if ((RAL > 0.29671)) {
+        const double h0 = H[21];
+        return h0;
+    }
+    return std::numeric_limits<double>::quiet_NaN();
+}
+
+F15_FAMILY double CMMQ_OLD_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double* d) {
+    if ((RAL < 0.25307)) {
+        const double h0 = H[3];
+        const double dh0 = DH[3];
+        d[0] = dh0;
+        return h0;
+    }
+    if ((RAL >= 0.25307) && (RAL <= 0.29671)) {
+        const double h0 = H[36];
+        const double dh0 = DH[36];
+        d[0] = dh0;
+        return h0;
+    }
+    if ((RAL > 0.29671)) {
+        const double h0 = H[21];
+        const double dh0 = DH[21];
+        d[0] = dh0;
+        return h0;
+    }
+    for (int i = 0; i < 1; ++i) d[i] = std::numeric_limits<double>::quiet_NaN();
+    return std::numeric_limits<double>::quiet_NaN();
+}
+
 F15_FAMILY double CMN1([[maybe_unused]] const double* E, double RAL, double RABET, double DELESR) {
     [[maybe_unused]] const double x = RAL - (0.610865);
     const double h0 = E[255] + x*(E[256] + x*(E[257] + x*(E[258] + x*(E[259] + x*(E[260] + x*(E[261] + x*(E[262] + x*(E[263] + x*(E[264])))))))));
@@ -622,6 +1119,37 @@ F15_FAMILY double CMN1_d([[maybe_unused]] const double* E, double RAL, double RA
     const double dh4 = E[273] + x*(2.0*E[274]);
     const double h5 = E[275] + x*(E[276] + x*(E[277]));
     const double dh5 = E[276] + x*(2.0*E[277]);
+    const double h6 = E[278];
+    d[0] = dh0 + dh1*DELESR + dh2*DELESR*DELESR + dh3*RABET + dh4*RABET*DELESR + dh5*RABET*RABET;
+    d[1] = h3 + h4*DELESR + h5*2.0*RABET + h6*3.0*RABET*RABET;
+    d[2] = h1 + h2*2.0*DELESR + h4*RABET;
+    return h0 + h1*DELESR + h2*DELESR*DELESR + h3*RABET + h4*RABET*DELESR + h5*RABET*RABET + h6*RABET*RABET*RABET;
+}
+
+F15_FAMILY double CMN1_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL, double RABET, double DELESR) {
+    const double h0 = H[4];
+    const double h1 = H[54];
+    const double h2 = H[42];
+    const double h3 = H[55];
+    const double h4 = H[43];
+    const double h5 = H[44];
+    const double h6 = E[278];
+    return h0 + h1*DELESR + h2*DELESR*DELESR + h3*RABET + h4*RABET*DELESR + h5*RABET*RABET + h6*RABET*RABET*RABET;
+}
+
+F15_FAMILY double CMN1_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double RABET, double DELESR, double* d) {
+    const double h0 = H[4];
+    const double dh0 = DH[4];
+    const double h1 = H[54];
+    const double dh1 = DH[54];
+    const double h2 = H[42];
+    const double dh2 = DH[42];
+    const double h3 = H[55];
+    const double dh3 = DH[55];
+    const double h4 = H[43];
+    const double dh4 = DH[43];
+    const double h5 = H[44];
+    const double dh5 = DH[44];
     const double h6 = E[278];
     d[0] = dh0 + dh1*DELESR + dh2*DELESR*DELESR + dh3*RABET + dh4*RABET*DELESR + dh5*RABET*RABET;
     d[1] = h3 + h4*DELESR + h5*2.0*RABET + h6*3.0*RABET*RABET;
@@ -670,6 +1198,45 @@ F15_FAMILY double CNDRD_d([[maybe_unused]] const double* E, double RAL, double R
     return h0 + h1*DELESR + h2*RARUD + h3*RARUD*DELESR + h4*RARUD*RARUD + h5*RARUD*RARUD*RARUD + h6*RBETA + h7*RBETA*DELESR + h8*RBETA*RARUD + h9*RBETA*RBETA + h10*RBETA*RBETA*RBETA;
 }
 
+F15_FAMILY double CNDRD_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL, double RBETA, double RARUD, double DELESR) {
+    const double h0 = H[12];
+    const double h1 = H[56];
+    const double h2 = H[57];
+    const double h3 = E[292];
+    const double h4 = E[293];
+    const double h5 = E[294];
+    const double h6 = H[58];
+    const double h7 = H[59];
+    const double h8 = E[299];
+    const double h9 = E[300];
+    const double h10 = E[301];
+    return h0 + h1*DELESR + h2*RARUD + h3*RARUD*DELESR + h4*RARUD*RARUD + h5*RARUD*RARUD*RARUD + h6*RBETA + h7*RBETA*DELESR + h8*RBETA*RARUD + h9*RBETA*RBETA + h10*RBETA*RBETA*RBETA;
+}
+
+F15_FAMILY double CNDRD_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double RBETA, double RARUD, double DELESR, double* d) {
+    const double h0 = H[12];
+    const double dh0 = DH[12];
+    const double h1 = H[56];
+    const double dh1 = DH[56];
+    const double h2 = H[57];
+    const double dh2 = DH[57];
+    const double h3 = E[292];
+    const double h4 = E[293];
+    const double h5 = E[294];
+    const double h6 = H[58];
+    const double dh6 = DH[58];
+    const double h7 = H[59];
+    const double dh7 = DH[59];
+    const double h8 = E[299];
+    const double h9 = E[300];
+    const double h10 = E[301];
+    d[0] = dh0 + dh1*DELESR + dh2*RARUD + dh6*RBETA + dh7*RBETA*DELESR;
+    d[1] = h6 + h7*DELESR + h8*RARUD + h9*2.0*RBETA + h10*3.0*RBETA*RBETA;
+    d[2] = h2 + h3*DELESR + h4*2.0*RARUD + h5*3.0*RARUD*RARUD + h8*RBETA;
+    d[3] = h1 + h3*RARUD + h7*RBETA;
+    return h0 + h1*DELESR + h2*RARUD + h3*RARUD*DELESR + h4*RARUD*RARUD + h5*RARUD*RARUD*RARUD + h6*RBETA + h7*RBETA*DELESR + h8*RBETA*RARUD + h9*RBETA*RBETA + h10*RBETA*RBETA*RBETA;
+}
+
 F15_FAMILY double CNDAD([[maybe_unused]] const double* E, double RAL, double DAILA) {
     [[maybe_unused]] const double x = RAL - (0.610865);
     const double h0 = E[302] + x*(E[303] + x*(E[304] + x*(E[305] + x*(E[306] + x*(E[307] + x*(E[308]))))));
@@ -684,6 +1251,24 @@ F15_FAMILY double CNDAD_d([[maybe_unused]] const double* E, double RAL, double D
     const double dh0 = E[303] + x*(2.0*E[304] + x*(3.0*E[305] + x*(4.0*E[306] + x*(5.0*E[307] + x*(6.0*E[308])))));
     const double h1 = E[309] + x*(E[310]);
     const double dh1 = E[310];
+    const double h2 = E[311];
+    d[0] = dh0 + dh1*DAILA;
+    d[1] = h1 + h2*3.0*DAILA*DAILA;
+    return h0 + h1*DAILA + h2*DAILA*DAILA*DAILA;
+}
+
+F15_FAMILY double CNDAD_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL, double DAILA) {
+    const double h0 = H[22];
+    const double h1 = H[60];
+    const double h2 = E[311];
+    return h0 + h1*DAILA + h2*DAILA*DAILA*DAILA;
+}
+
+F15_FAMILY double CNDAD_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double DAILA, double* d) {
+    const double h0 = H[22];
+    const double dh0 = DH[22];
+    const double h1 = H[60];
+    const double dh1 = DH[60];
     const double h2 = E[311];
     d[0] = dh0 + dh1*DAILA;
     d[1] = h1 + h2*3.0*DAILA*DAILA;
@@ -728,6 +1313,45 @@ F15_FAMILY double CMNP_d([[maybe_unused]] const double* E, double RAL, double* d
         [[maybe_unused]] const double x = RAL - (1.090833);
         const double h0 = E[326] + x*(E[327] + x*(E[328] + x*(E[329] + x*(E[330] + x*(E[331] + x*(E[332] + x*(E[333] + x*(E[334] + x*(E[335])))))))));
         const double dh0 = E[327] + x*(2.0*E[328] + x*(3.0*E[329] + x*(4.0*E[330] + x*(5.0*E[331] + x*(6.0*E[332] + x*(7.0*E[333] + x*(8.0*E[334] + x*(9.0*E[335]))))))));
+        d[0] = dh0;
+        return h0;
+    }
+    for (int i = 0; i < 1; ++i) d[i] = std::numeric_limits<double>::quiet_NaN();
+    return std::numeric_limits<double>::quiet_NaN();
+}
+
+F15_FAMILY double CMNP_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL) {
+    if ((RAL <= 0.55851)) {
+        const double h0 = H[5];
+        return h0;
+    }
+    if ((RAL > 0.55851) && (RAL < 0.61087)) {
+        const double h0 = H[37];
+        return h0;
+    }
+    if ((RAL >= 0.61087)) {
+        const double h0 = H[6];
+        return h0;
+    }
+    return std::numeric_limits<double>::quiet_NaN();
+}
+
+F15_FAMILY double CMNP_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double* d) {
+    if ((RAL <= 0.55851)) {
+        const double h0 = H[5];
+        const double dh0 = DH[5];
+        d[0] = dh0;
+        return h0;
+    }
+    if ((RAL > 0.55851) && (RAL < 0.61087)) {
+        const double h0 = H[37];
+        const double dh0 = DH[37];
+        d[0] = dh0;
+        return h0;
+    }
+    if ((RAL >= 0.61087)) {
+        const double h0 = H[6];
+        const double dh0 = DH[6];
         d[0] = dh0;
         return h0;
     }
@@ -802,6 +1426,63 @@ F15_FAMILY double CMNR_d([[maybe_unused]] const double* E, double RAL, double* d
     return std::numeric_limits<double>::quiet_NaN();
 }
 
+F15_FAMILY double CMNR_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL) {
+    if ((RAL <= -0.069813)) {
+        const double h0 = E[336];
+        return h0;
+    }
+    if ((RAL > -0.069813) && (RAL < 0.0)) {
+        const double h0 = H[38];
+        return h0;
+    }
+    if ((RAL >= 0.0) && (RAL <= 0.78539801)) {
+        const double h0 = H[19];
+        return h0;
+    }
+    if ((RAL > 0.78539801) && (RAL <= 0.95993102)) {
+        const double h0 = H[39];
+        return h0;
+    }
+    if ((RAL > 0.95993102)) {
+        const double h0 = E[353];
+        return h0;
+    }
+    return std::numeric_limits<double>::quiet_NaN();
+}
+
+F15_FAMILY double CMNR_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double* d) {
+    if ((RAL <= -0.069813)) {
+        const double h0 = E[336];
+        d[0] = 0.0;
+        return h0;
+    }
+    if ((RAL > -0.069813) && (RAL < 0.0)) {
+        const double h0 = H[38];
+        const double dh0 = DH[38];
+        d[0] = dh0;
+        return h0;
+    }
+    if ((RAL >= 0.0) && (RAL <= 0.78539801)) {
+        const double h0 = H[19];
+        const double dh0 = DH[19];
+        d[0] = dh0;
+        return h0;
+    }
+    if ((RAL > 0.78539801) && (RAL <= 0.95993102)) {
+        const double h0 = H[39];
+        const double dh0 = DH[39];
+        d[0] = dh0;
+        return h0;
+    }
+    if ((RAL > 0.95993102)) {
+        const double h0 = E[353];
+        d[0] = 0.0;
+        return h0;
+    }
+    for (int i = 0; i < 1; ++i) d[i] = std::numeric_limits<double>::quiet_NaN();
+    return std::numeric_limits<double>::quiet_NaN();
+}
+
 F15_FAMILY double CNDTD([[maybe_unused]] const double* E, double RAL, double DELESR) {
     [[maybe_unused]] const double x = RAL - (0.610865);
     const double h0 = E[354] + x*(E[355] + x*(E[356] + x*(E[357] + x*(E[358] + x*(E[359] + x*(E[360]))))));
@@ -816,6 +1497,24 @@ F15_FAMILY double CNDTD_d([[maybe_unused]] const double* E, double RAL, double D
     const double dh0 = E[355] + x*(2.0*E[356] + x*(3.0*E[357] + x*(4.0*E[358] + x*(5.0*E[359] + x*(6.0*E[360])))));
     const double h1 = E[361] + x*(E[362]);
     const double dh1 = E[362];
+    const double h2 = E[363];
+    d[0] = dh0 + dh1*DELESR;
+    d[1] = h1 + h2*2.0*DELESR;
+    return h0 + h1*DELESR + h2*DELESR*DELESR;
+}
+
+F15_FAMILY double CNDTD_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL, double DELESR) {
+    const double h0 = H[23];
+    const double h1 = H[61];
+    const double h2 = E[363];
+    return h0 + h1*DELESR + h2*DELESR*DELESR;
+}
+
+F15_FAMILY double CNDTD_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double DELESR, double* d) {
+    const double h0 = H[23];
+    const double dh0 = DH[23];
+    const double h1 = H[61];
+    const double dh1 = DH[61];
     const double h2 = E[363];
     d[0] = dh0 + dh1*DELESR;
     d[1] = h1 + h2*2.0*DELESR;

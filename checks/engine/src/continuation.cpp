@@ -279,7 +279,14 @@ void Continuer::add_branch_point(const Eval& A, const Eval& B, double h) {
         // Keep it only if it is a new direction (not this branch's own tangent).
         if (std::abs(w.dot(e.t)) < 0.5) other = w;
     }
-    sp.switch_direction = other.normalized();
+    // A null vector's sign is arbitrary (the SVD's or the eigensolver's): fixed here so that its
+    // largest component is positive. Otherwise which side is "+" flipped with the last bits of the
+    // located point (a one-ulp change of the model reordered switched branches).
+    other.normalize();
+    Eigen::Index largest = 0;
+    other.cwiseAbs().maxCoeff(&largest);
+    if (other[largest] < 0.0) other = -other;
+    sp.switch_direction = other;
     branch_points_.push_back(e.x);
     branch_.special.push_back(sp);
 }

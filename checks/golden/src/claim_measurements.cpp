@@ -7,6 +7,7 @@
 #include <set>
 
 #include "f15/aircraft/equilibrium_problem.hpp"
+#include "f15/engine/two_parameter.hpp"
 #include "f15/reference/model.hpp"
 #include "f15/golden/thesis_runs.hpp"
 
@@ -173,9 +174,14 @@ double stable_cycles_beyond_hopf(const std::string& cycles, int side) {
 // interpolation in the first segment that brackets b, ends included), or NaN when none does.
 // Segments are at most ds_max = 0.5 long, so the interpolation is good to ~1e-3 here.
 double first_parameter_at(const std::string& curve_run, double b) {
+    // A curve ending on a parameter bound ends within the locate tolerance of it (1e-9, as
+    // CurveSettings sets it), on either side: such an end point counts as reaching b.
+    const double end_tolerance = engine::CurveSettings{}.locate_tolerance;
     for (const auto& cc : thesis_curve(curve_run).curves) {
         const auto& pts = cc.curve.points;
-        for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+        for (std::size_t i = 0; i < pts.size(); ++i) {
+            if (std::abs(pts[i].b - b) <= end_tolerance) return pts[i].a;
+            if (i + 1 == pts.size()) break;
             const double b0 = pts[i].b, b1 = pts[i + 1].b;
             if ((b - b0) * (b - b1) > 0.0) continue;
             if (b0 == b1) return pts[i].a;

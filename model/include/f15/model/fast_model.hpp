@@ -2,11 +2,14 @@
 // The fast form of the model: double precision, Horner evaluation, the same piece selection as
 // the reference, and the exact Jacobian of F with respect to the 8 states and the 8 parameters.
 #include <array>
+#include <memory>
 
 #include "f15/model/types.hpp"
 #include "f15/model/variant.hpp"
 
 namespace f15::model {
+
+class AlphaPolynomials;  // the families' alpha polynomials as one batch (model/src)
 
 struct Jacobians {
     StateJacobian states;  // dF/dU
@@ -33,6 +36,7 @@ public:
 private:
     ModelVariant variant_;
     std::array<double, generated::kExpandedCount> expanded_;
+    std::shared_ptr<const AlphaPolynomials> alpha_polynomials_;  // built from expanded_, immutable
 };
 
 }  // namespace f15::model

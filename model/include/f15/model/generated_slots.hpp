@@ -38,6 +38,79 @@ inline constexpr std::size_t kExpandedCount = 376;
 // Fills E[kExpandedCount] from the literal table C (long double, as printed or overridden).
 void expand_literals(const long double* C, double* E);
 
+// The alpha polynomials of the batch (alpha_polynomials.hpp): lane i is the polynomial of
+// degree `degree` with coefficients E[base..base+degree] in x = RAL - centre. Sorted by degree.
+struct AlphaLane {
+    int base;
+    int degree;
+    double centre;
+};
+inline constexpr std::size_t kAlphaLaneCount = 62;
+inline constexpr std::array<AlphaLane, kAlphaLaneCount> kAlphaLanes = {{
+    AlphaLane{32, 9, 0.087267},
+    AlphaLane{78, 9, 1.090833},
+    AlphaLane{164, 9, 1.221728},
+    AlphaLane{234, 9, -0.047998},
+    AlphaLane{255, 9, 0.610865},
+    AlphaLane{312, 9, 0.104722},
+    AlphaLane{326, 9, 1.090833},
+    AlphaLane{65, 8, 0.104722},
+    AlphaLane{100, 8, 0.610865},
+    AlphaLane{132, 8, -0.026178},
+    AlphaLane{151, 8, 0.218167},
+    AlphaLane{196, 8, 0.610865},
+    AlphaLane{279, 8, 0.610865},
+    AlphaLane{52, 7, 0.2618},
+    AlphaLane{88, 7, 0.610865},
+    AlphaLane{120, 7, 0.610865},
+    AlphaLane{174, 7, 0.610865},
+    AlphaLane{184, 7, 0.610865},
+    AlphaLane{222, 7, 0.610865},
+    AlphaLane{341, 7, 0.392699},
+    AlphaLane{19, 6, 0.610865},
+    AlphaLane{248, 6, 0.933753},
+    AlphaLane{302, 6, 0.610865},
+    AlphaLane{354, 6, 0.610865},
+    AlphaLane{145, 5, 0.959933},
+    AlphaLane{0, 4, 0.610865},
+    AlphaLane{12, 4, 0.610865},
+    AlphaLane{42, 3, 0.567232},
+    AlphaLane{48, 3, -0.034905},
+    AlphaLane{60, 3, 0.567235},
+    AlphaLane{74, 3, 0.58469},
+    AlphaLane{109, 3, 0.610865},
+    AlphaLane{141, 3, 0.32289},
+    AlphaLane{160, 3, 0.82903},
+    AlphaLane{205, 3, 0.610865},
+    AlphaLane{217, 3, 0.104717},
+    AlphaLane{244, 3, 0.27489},
+    AlphaLane{322, 3, 0.58469},
+    AlphaLane{337, 3, -0.034907},
+    AlphaLane{349, 3, 0.872665},
+    AlphaLane{113, 2, 0.610865},
+    AlphaLane{209, 2, 0.610865},
+    AlphaLane{267, 2, 0.610865},
+    AlphaLane{272, 2, 0.610865},
+    AlphaLane{275, 2, 0.610865},
+    AlphaLane{26, 1, 0.610865},
+    AlphaLane{28, 1, 0.610865},
+    AlphaLane{96, 1, 0.610865},
+    AlphaLane{116, 1, 0.610865},
+    AlphaLane{128, 1, 0.610865},
+    AlphaLane{182, 1, 0.610865},
+    AlphaLane{192, 1, 0.610865},
+    AlphaLane{212, 1, 0.610865},
+    AlphaLane{230, 1, 0.610865},
+    AlphaLane{265, 1, 0.610865},
+    AlphaLane{270, 1, 0.610865},
+    AlphaLane{288, 1, 0.610865},
+    AlphaLane{290, 1, 0.610865},
+    AlphaLane{295, 1, 0.610865},
+    AlphaLane{297, 1, 0.610865},
+    AlphaLane{309, 1, 0.610865},
+    AlphaLane{361, 1, 0.610865},
+}};
+
 // Where the piecewise families switch pieces (RAL in rad, BETA in deg), as printed.
 struct Breakpoint {
     const char* family;

@@ -1,0 +1,62 @@
+#include "sin_cos_batch.hpp"
+
+#include <cmath>
+
+#if F15_HAVE_LIBMVEC
+#include <immintrin.h>
+
+// libmvec's entry points, named by the x86-64 vector function ABI: 'b' = SSE (2 lanes), 'd' =
+// AVX2 (4 lanes); 'N' unmasked, 'v' one vector argument. glibc declares them only under
+// -ffast-math, which the model must not be compiled with, so they are declared here.
+extern "C" __m128d _ZGVbN2v_sin(__m128d);
+extern "C" __m128d _ZGVbN2v_cos(__m128d);
+extern "C" __m256d _ZGVdN4v_sin(__m256d);
+extern "C" __m256d _ZGVdN4v_cos(__m256d);
+#endif
+
+namespace f15::model::detail {
+namespace {
+
+#if F15_HAVE_LIBMVEC
+// Function multiversioning: the loader picks the AVX version where the CPU has AVX (glibc then
+// runs its AVX2 kernel, or its SSE4 kernel twice without AVX2), the default version elsewhere.
+// The versions are called only from this file, where the dispatcher is made.
+__attribute__((target("avx"))) void batch4(double a0, double a1, double a2, double a3, double* s, double* c) {
+    const __m256d x = _mm256_set_pd(a3, a2, a1, a0);
+    _mm256_storeu_pd(s, _ZGVdN4v_sin(x));
+    _mm256_storeu_pd(c, _ZGVdN4v_cos(x));
+}
+__attribute__((target("default"))) void batch4(double a0, double a1, double a2, double a3, double* s, double* c) {
+    const __m128d x01 = _mm_set_pd(a1, a0), x23 = _mm_set_pd(a3, a2);
+    _mm_storeu_pd(s, _ZGVbN2v_sin(x01));
+    _mm_storeu_pd(c, _ZGVbN2v_cos(x01));
+    _mm_storeu_pd(s + 2, _ZGVbN2v_sin(x23));
+    _mm_storeu_pd(c + 2, _ZGVbN2v_cos(x23));
+}
+#else
+// Without libmvec: libm, one angle at a time.
+void batch4(double a0, double a1, double a2, double a3, double* s, double* c) {
+    const double a[4] = {a0, a1, a2, a3};
+    for (int k = 0; k < 4; ++k) {
+        s[k] = std::sin(a[k]);
+        c[k] = std::cos(a[k]);
+    }
+}
+#endif
+
+}  // namespace
+
+void sin_cos4(double a0, double a1, double a2, double a3, double (&s)[4], double (&c)[4]) {
+    batch4(a0, a1, a2, a3, s, c);
+    // Exactly zero angles as libm gives them (libmvec does so too on this machine; made sure of
+    // because the symmetric branches depend on it).
+    const double a[4] = {a0, a1, a2, a3};
+    for (int k = 0; k < 4; ++k) {
+        if (a[k] == 0.0) {
+            s[k] = a[k];
+            c[k] = 1.0;
+        }
+    }
+}
+
+}  // namespace f15::model::detail
