@@ -5,10 +5,8 @@
 namespace f15::model {
 namespace {
 
-#if defined(__GNUC__) && !defined(__clang__)
 // Lanes are passed only between inlined functions of one target, so the ABI note is moot.
 #pragma GCC diagnostic ignored "-Wpsabi"
-#endif
 
 // Four doubles as one value: GCC and Clang compile arithmetic on it to two SSE2 instructions, or
 // to one AVX instruction in the AVX version below. Plain IEEE multiplies and adds either way (no
@@ -73,30 +71,40 @@ template <int Less>
     for (int b = 0; b < kBlocks; ++b) __builtin_memcpy(H + b * AlphaPolynomials::kWidth, &h[b], sizeof(Lanes));
 }
 
-// Function multiversioning: the loader picks the AVX version where the CPU has AVX.
-__attribute__((target("avx"))) void horner_all(const Block* blocks, double RAL, double* H) {
+// The same code compiled twice, for AVX and for the baseline (SSE2), chosen at run time: the same
+// IEEE operations in either (no fused multiply-add), so the same bits.
+__attribute__((target("avx"))) void horner_all_avx(const Block* blocks, double RAL, double* H) {
     horner_blocks<0>(blocks, RAL, H);
 }
-__attribute__((target("default"))) void horner_all(const Block* blocks, double RAL, double* H) {
-    horner_blocks<0>(blocks, RAL, H);
-}
-__attribute__((target("avx"))) void horner_all_with_slopes(const Block* blocks, const Block* slopes, double RAL,
-                                                           double* H, double* DH) {
-    horner_blocks<0>(blocks, RAL, H);
-    horner_blocks<1>(slopes, RAL, DH);
-}
-__attribute__((target("default"))) void horner_all_with_slopes(const Block* blocks, const Block* slopes, double RAL,
+void horner_all_sse2(const Block* blocks, double RAL, double* H) { horner_blocks<0>(blocks, RAL, H); }
+__attribute__((target("avx"))) void horner_all_with_slopes_avx(const Block* blocks, const Block* slopes, double RAL,
                                                                double* H, double* DH) {
     horner_blocks<0>(blocks, RAL, H);
     horner_blocks<1>(slopes, RAL, DH);
 }
+void horner_all_with_slopes_sse2(const Block* blocks, const Block* slopes, double RAL, double* H, double* DH) {
+    horner_blocks<0>(blocks, RAL, H);
+    horner_blocks<1>(slopes, RAL, DH);
+}
+
+bool cpu_has_avx() {
+    static const bool avx = [] {
+        __builtin_cpu_init();
+        return __builtin_cpu_supports("avx") != 0;
+    }();
+    return avx;
+}
 
 }  // namespace
 
-void AlphaPolynomials::evaluate(double RAL, double* H) const { horner_all(blocks_.data(), RAL, H); }
+void AlphaPolynomials::evaluate(double RAL, double* H) const {
+    if (cpu_has_avx()) horner_all_avx(blocks_.data(), RAL, H);
+    else horner_all_sse2(blocks_.data(), RAL, H);
+}
 
 void AlphaPolynomials::evaluate_with_slopes(double RAL, double* H, double* DH) const {
-    horner_all_with_slopes(blocks_.data(), slope_blocks_.data(), RAL, H, DH);
+    if (cpu_has_avx()) horner_all_with_slopes_avx(blocks_.data(), slope_blocks_.data(), RAL, H, DH);
+    else horner_all_with_slopes_sse2(blocks_.data(), slope_blocks_.data(), RAL, H, DH);
 }
 
 }  // namespace f15::model

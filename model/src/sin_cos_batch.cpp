@@ -10,28 +10,35 @@
 // -ffast-math, which the model must not be compiled with, so they are declared here.
 extern "C" __m128d _ZGVbN2v_sin(__m128d);
 extern "C" __m128d _ZGVbN2v_cos(__m128d);
-extern "C" __m256d _ZGVdN4v_sin(__m256d);
-extern "C" __m256d _ZGVdN4v_cos(__m256d);
+extern "C" __attribute__((target("avx"))) __m256d _ZGVdN4v_sin(__m256d);
+extern "C" __attribute__((target("avx"))) __m256d _ZGVdN4v_cos(__m256d);
 #endif
 
 namespace f15::model::detail {
 namespace {
 
 #if F15_HAVE_LIBMVEC
-// Function multiversioning: the loader picks the AVX version where the CPU has AVX (glibc then
-// runs its AVX2 kernel, or its SSE4 kernel twice without AVX2), the default version elsewhere.
-// The versions are called only from this file, where the dispatcher is made.
-__attribute__((target("avx"))) void batch4(double a0, double a1, double a2, double a3, double* s, double* c) {
+// The AVX version where the CPU has AVX (glibc then runs its AVX2 kernel, or its SSE4 kernel twice
+// without AVX2), the SSE version elsewhere; chosen at run time.
+__attribute__((target("avx"))) void batch4_avx(double a0, double a1, double a2, double a3, double* s, double* c) {
     const __m256d x = _mm256_set_pd(a3, a2, a1, a0);
     _mm256_storeu_pd(s, _ZGVdN4v_sin(x));
     _mm256_storeu_pd(c, _ZGVdN4v_cos(x));
 }
-__attribute__((target("default"))) void batch4(double a0, double a1, double a2, double a3, double* s, double* c) {
+void batch4_sse(double a0, double a1, double a2, double a3, double* s, double* c) {
     const __m128d x01 = _mm_set_pd(a1, a0), x23 = _mm_set_pd(a3, a2);
     _mm_storeu_pd(s, _ZGVbN2v_sin(x01));
     _mm_storeu_pd(c, _ZGVbN2v_cos(x01));
     _mm_storeu_pd(s + 2, _ZGVbN2v_sin(x23));
     _mm_storeu_pd(c + 2, _ZGVbN2v_cos(x23));
+}
+void batch4(double a0, double a1, double a2, double a3, double* s, double* c) {
+    static const bool avx = [] {
+        __builtin_cpu_init();
+        return __builtin_cpu_supports("avx") != 0;
+    }();
+    if (avx) batch4_avx(a0, a1, a2, a3, s, c);
+    else batch4_sse(a0, a1, a2, a3, s, c);
 }
 #else
 // Without libmvec: libm, one angle at a time.
