@@ -7,6 +7,14 @@
 
 namespace f15::model::detail {
 
+// The operators inlined: GCC otherwise calls some (operator* among them), and the call costs more
+// than the few vector operations it holds.
+#if defined(__GNUC__)
+#define F15_DUAL_INLINE inline __attribute__((always_inline))
+#else
+#define F15_DUAL_INLINE inline
+#endif
+
 template <int N>
 struct Dual {
     using Gradient = Eigen::Matrix<double, N, 1>;
@@ -23,23 +31,23 @@ struct Dual {
     }
 };
 
-template <int N> Dual<N> operator+(const Dual<N>& a, const Dual<N>& b) { return {a.v + b.v, a.g + b.g}; }
-template <int N> Dual<N> operator-(const Dual<N>& a, const Dual<N>& b) { return {a.v - b.v, a.g - b.g}; }
-template <int N> Dual<N> operator-(const Dual<N>& a) { return {-a.v, -a.g}; }
-template <int N> Dual<N> operator*(const Dual<N>& a, const Dual<N>& b) { return {a.v * b.v, b.v * a.g + a.v * b.g}; }
-template <int N> Dual<N> operator/(const Dual<N>& a, const Dual<N>& b) {
+template <int N> F15_DUAL_INLINE Dual<N> operator+(const Dual<N>& a, const Dual<N>& b) { return {a.v + b.v, a.g + b.g}; }
+template <int N> F15_DUAL_INLINE Dual<N> operator-(const Dual<N>& a, const Dual<N>& b) { return {a.v - b.v, a.g - b.g}; }
+template <int N> F15_DUAL_INLINE Dual<N> operator-(const Dual<N>& a) { return {-a.v, -a.g}; }
+template <int N> F15_DUAL_INLINE Dual<N> operator*(const Dual<N>& a, const Dual<N>& b) { return {a.v * b.v, b.v * a.g + a.v * b.g}; }
+template <int N> F15_DUAL_INLINE Dual<N> operator/(const Dual<N>& a, const Dual<N>& b) {
     const double inv = 1.0 / b.v;
     const double q = a.v * inv;
     return {q, (a.g - q * b.g) * inv};
 }
-template <int N> Dual<N> operator+(const Dual<N>& a, double b) { return {a.v + b, a.g}; }
-template <int N> Dual<N> operator+(double a, const Dual<N>& b) { return {a + b.v, b.g}; }
-template <int N> Dual<N> operator-(const Dual<N>& a, double b) { return {a.v - b, a.g}; }
-template <int N> Dual<N> operator-(double a, const Dual<N>& b) { return {a - b.v, -b.g}; }
-template <int N> Dual<N> operator*(const Dual<N>& a, double b) { return {a.v * b, a.g * b}; }
-template <int N> Dual<N> operator*(double a, const Dual<N>& b) { return {a * b.v, a * b.g}; }
-template <int N> Dual<N> operator/(const Dual<N>& a, double b) { return {a.v / b, a.g / b}; }
-template <int N> Dual<N> operator/(double a, const Dual<N>& b) {
+template <int N> F15_DUAL_INLINE Dual<N> operator+(const Dual<N>& a, double b) { return {a.v + b, a.g}; }
+template <int N> F15_DUAL_INLINE Dual<N> operator+(double a, const Dual<N>& b) { return {a + b.v, b.g}; }
+template <int N> F15_DUAL_INLINE Dual<N> operator-(const Dual<N>& a, double b) { return {a.v - b, a.g}; }
+template <int N> F15_DUAL_INLINE Dual<N> operator-(double a, const Dual<N>& b) { return {a - b.v, -b.g}; }
+template <int N> F15_DUAL_INLINE Dual<N> operator*(const Dual<N>& a, double b) { return {a.v * b, a.g * b}; }
+template <int N> F15_DUAL_INLINE Dual<N> operator*(double a, const Dual<N>& b) { return {a * b.v, a * b.g}; }
+template <int N> F15_DUAL_INLINE Dual<N> operator/(const Dual<N>& a, double b) { return {a.v / b, a.g / b}; }
+template <int N> F15_DUAL_INLINE Dual<N> operator/(double a, const Dual<N>& b) {
     const double q = a / b.v;
     return {q, (-q / b.v) * b.g};
 }
@@ -58,3 +66,5 @@ template <class T> struct is_dual : std::false_type {};
 template <int N> struct is_dual<Dual<N>> : std::true_type {};
 
 }  // namespace f15::model::detail
+
+#undef F15_DUAL_INLINE

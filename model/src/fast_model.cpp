@@ -411,11 +411,14 @@ Totals<double> coeff_with_gradients(const ModelVariant& var, const double* c, co
     const auto a = aero_coeff_gradient(var, c, H, DH, gather<double>(kAeroInputs, U, PAR), g.PB, g.QB, g.RB, tr.SA,
                                        tr.CA, ga, rd);
     const auto t = thrust_coeff(var, gather<ThrustDual>(kThrustInputs, U, PAR), tr);
-    dC.setZero();
+    // Every column once: the aerodynamic and the thrust inputs are different columns; p, q, r are
+    // neither (the rate terms below add to them and to V's); no coefficient depends on theta, phi.
+    static_assert(kAeroInputs.size() + kThrustInputs.size() + 5 == 16);
     const ThrustDual* td[6] = {&t.CX, &t.CY, &t.CZ, &t.CLM, &t.CMM, &t.CNM};
     for (int r = 0; r < 6; ++r) {
-        for (int k = 0; k < 5; ++k) dC(r, kAeroInputs[k]) += ga(r, k);
-        for (int k = 0; k < 6; ++k) dC(r, kThrustInputs[k]) += td[r]->g[k];
+        dC(r, kRollRate) = dC(r, kPitchRate) = dC(r, kYawRate) = dC(r, kThetaDeg) = dC(r, kPhiDeg) = 0.0;
+        for (int k = 0; k < 5; ++k) dC(r, kAeroInputs[k]) = ga(r, k);
+        for (int k = 0; k < 6; ++k) dC(r, kThrustInputs[k]) = td[r]->g[k];
     }
     // The rate terms, by hand: d(PB)/dp = b/2V, d(QB)/dq = c/2V, d(RB)/dr = b/2V, and each group
     // is proportional to 1/V (d/d(V/1000) of it is -group/(V/1000)).
