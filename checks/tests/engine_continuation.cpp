@@ -56,8 +56,9 @@ TEST_CASE("pitchfork y' = l y - y^3: BP at 0 and both branches by switching", "[
     REQUIRE(bps.size() == 1);
     CHECK(std::abs(bps[0].lambda) <= kLocate);
     REQUIRE(bps[0].switch_direction.size() == 2);
-    // The other branch leaves along u (the trivial one along l).
-    CHECK(std::abs(bps[0].switch_direction[0]) == Approx(1.0).margin(1e-6));
+    // The other branch leaves along u (the trivial one along l), with the canonical sign: the
+    // direction's largest component positive, so "+" does not depend on the last bits.
+    CHECK(bps[0].switch_direction[0] == Approx(1.0).margin(1e-6));
     for (double sign : {+1.0, -1.0}) {
         const engine::Vector dir = sign * bps[0].switch_direction;
         const engine::Vector start = bps[0].u + 0.05 * dir.head(1);
@@ -184,4 +185,31 @@ TEST_CASE("a change of stability at a breakpoint is NS-fit, not LP", "[engine][n
     CHECK(ns[0].unstable_before == 0);
     CHECK(ns[0].unstable_after == 1);
     CHECK(of_type(b, PointType::LP).empty());
+}
+
+TEST_CASE("two unstable real eigenvalues meeting and turning complex are not a Hopf point", "[engine][hopf]") {
+    // u' = J(l) u, J = diag([[1, 1], [l, 1]], [[-1, 2], [-2, -1]]): eigenvalues 1 +- sqrt(l), a
+    // complex pair 1 +- i sqrt(-l) for l < 0 and two real ones for 0 < l < 1, all unstable; and a
+    // stable pair -1 +- 2i throughout. At l = 0 the count of unstable eigenvalues in complex pairs
+    // changes (2 -> 0) with nothing on the imaginary axis. (The F-15 runs had eleven such false
+    // Hopf points, where a complex pair on the other side of the step was taken for the same pair.)
+    const auto p = checks::make_problem(4, [](const Vector& u, double l, Vector& f, engine::Matrix& fu, Vector& fl) {
+        fu = engine::Matrix::Zero(4, 4);
+        fu(0, 0) = 1.0, fu(0, 1) = 1.0, fu(1, 0) = l, fu(1, 1) = 1.0;
+        fu(2, 2) = -1.0, fu(2, 3) = 2.0, fu(3, 2) = -2.0, fu(3, 3) = -1.0;
+        f = fu * u;
+        fl = Vector::Zero(4);
+        fl[1] = u[0];
+    });
+    engine::ContinuationSettings s;
+    s.lambda_min = -1.0;
+    s.lambda_max = 0.5;
+    s.ds = 0.05;
+    s.ds_max = 0.1;
+    const auto b = engine::continue_branch(p, Vector::Zero(4), -1.0, s);
+    CHECK(b.points.front().stability.unstable_complex == 2);
+    CHECK(b.points.back().stability.unstable_complex == 0);
+    CHECK(b.points.back().stability.unstable == 2);
+    CHECK(of_type(b, PointType::HB).empty());
+    CHECK(of_type(b, PointType::NS_fit).empty());  // the unstable count stays 2: nothing changes
 }

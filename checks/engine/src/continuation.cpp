@@ -199,12 +199,14 @@ private:
 
 // Sign-change tests between two points. Hopf: the number of unstable eigenvalues that belong to
 // complex pairs changes. A real pair +-a (a neutral saddle) never counts, and a complex pair with
-// a small imaginary part still does; when a pair also turns real inside the step the step is
-// bisected until the two things happen in different sub-steps.
+// a small imaginary part still does; when a pair also turns real inside the step, or two pairs
+// cross in it, the step is bisected until the two things happen in different sub-steps.
 void Continuer::scan(const Eval& A, const Eval& B, double h, int depth) {
     const bool lp = (A.t[n_] > 0) != (B.t[n_] > 0);
     const bool bp = (A.det > 0) != (B.det > 0);
     const bool hb = A.stab.unstable_complex != B.stab.unstable_complex;
+    // More than one pair crossing within the step: each must be located on its own.
+    const bool several_hopf = std::abs(A.stab.unstable_complex - B.stab.unstable_complex) > 2;
     const bool collision = A.stab.complex_count != B.stab.complex_count;
     const bool piece = A.piece != B.piece;
     if (!lp && !bp && !hb && !piece) return;
@@ -237,7 +239,7 @@ void Continuer::scan(const Eval& A, const Eval& B, double h, int depth) {
         }
     }
     const int kinds = int(lp) + int(bp) + int(hb);
-    if ((kinds > 1 || (hb && collision)) && depth < s_.max_refinement_depth) {
+    if ((kinds > 1 || (hb && collision) || several_hopf) && depth < s_.max_refinement_depth) {
         if (const auto M = point_at(A, 0.5 * h)) {
             scan(A, *M, 0.5 * h, depth + 1);
             scan(*M, B, (B.x - M->x).dot(M->t), depth + 1);
@@ -312,11 +314,36 @@ void Continuer::add_hopf(const Eval& A, const Eval& B, double h) {
         return re;
     };
     const Eval e = locate(A, B, h, psi);
-    SpecialPoint sp = make_special(PointType::HB, e, A, B);
-    double dist = std::numeric_limits<double>::infinity();
+    // A Hopf point has a pair on the imaginary axis. Where the count of unstable complex
+    // eigenvalues changed because two unstable real eigenvalues met and turned complex (a step
+    // too short to bisect further), none is there: that is not a Hopf point and is not reported.
+    // The located genuine ones have |Re| below 1e-13 |Im|; 1e-6 leaves the locate tolerance room.
+    double dist = std::numeric_limits<double>::infinity(), frequency = 0.0, real_part = 0.0;
     for (const auto& l : e.stab.eigenvalues) {
-        if (l.imag() > 0 && std::abs(l.imag() - omega) < dist) { dist = std::abs(l.imag() - omega); sp.frequency = l.imag(); }
+        if (l.imag() > 0 && std::abs(l.imag() - omega) < dist) {
+            dist = std::abs(l.imag() - omega);
+            frequency = l.imag();
+            real_part = l.real();
+        }
     }
+    if (!(std::abs(real_part) <= 1e-6 * frequency)) {
+        // Not a Hopf point. If the number of unstable eigenvalues changes across the step all the
+        // same, it changes without an eigenvalue passing through the imaginary axis: where the
+        // Jacobian jumps (the |beta| kinks). That is marked, as at a curve fit's breakpoint; else
+        // (two unstable real eigenvalues meeting and turning complex) nothing happened.
+        if (A.stab.unstable != B.stab.unstable) {
+            SpecialPoint sp = make_special(PointType::NS_fit, e, A, B);
+            std::ostringstream note;
+            note << "stability changes with no eigenvalue on the imaginary axis (the Jacobian is not smooth "
+                 << "here): the nearest complex pair (frequency " << frequency << ") has real part "
+                 << real_part;
+            sp.note = note.str();
+            branch_.special.push_back(sp);
+        }
+        return;
+    }
+    SpecialPoint sp = make_special(PointType::HB, e, A, B);
+    sp.frequency = frequency;
     sp.lyapunov1 = first_lyapunov_coefficient(p_, u_of(e.x), lambda_of(e.x), sp.frequency);
     branch_.special.push_back(sp);
 }
