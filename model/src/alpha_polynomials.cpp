@@ -1,7 +1,5 @@
 #include "alpha_polynomials.hpp"
 
-#include <stdexcept>
-
 namespace f15::model {
 namespace {
 
@@ -21,7 +19,6 @@ AlphaPolynomials::AlphaPolynomials(const double* E) {
     slope_blocks_.fill(Block{});
     for (std::size_t i = 0; i < generated::kAlphaLaneCount; ++i) {
         const generated::AlphaLane& lane = generated::kAlphaLanes[i];
-        if (lane.degree > kMaxDegree) throw std::logic_error("AlphaPolynomials: a lane's degree exceeds kMaxDegree");
         Block& b = blocks_[i / kWidth];
         const std::size_t l = i % kWidth;
         b.centre[l] = lane.centre;
@@ -41,7 +38,7 @@ constexpr int kBlocks = AlphaPolynomials::kBlocks;
 // A block's degree is its first lane's (the lanes are sorted by descending degree), known when
 // compiling. Slope blocks: the derivative polynomials, one degree less.
 constexpr int block_degree(int b, int less) { return generated::kAlphaLanes[b * AlphaPolynomials::kWidth].degree - less; }
-static_assert(block_degree(0, 0) <= AlphaPolynomials::kMaxDegree);
+static_assert(block_degree(0, 0) <= AlphaPolynomials::kMaxDegree, "the largest degree fits a block");
 static_assert(block_degree(kBlocks - 1, 1) >= 0, "every lane has degree >= 1");
 
 [[gnu::always_inline]] inline Lanes load(const double* p) {
