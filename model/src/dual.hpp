@@ -52,13 +52,6 @@ template <int N> F15_DUAL_INLINE Dual<N> operator/(double a, const Dual<N>& b) {
     return {q, (-q / b.v) * b.g};
 }
 
-// d|x|/dx = sign(x), 0 at 0. Every |.| of the model multiplies a factor that is 0 at the kink
-// (EPA02S/L at beta = 0, the rudder or aileron itself), so the product's derivative is exact.
-template <int N> Dual<N> abs(const Dual<N>& a) {
-    const double s = a.v > 0.0 ? 1.0 : (a.v < 0.0 ? -1.0 : 0.0);
-    return {std::abs(a.v), s * a.g};
-}
-
 inline double value(double x) { return x; }
 template <int N> double value(const Dual<N>& x) { return x.v; }
 
