@@ -11,6 +11,10 @@ add_library(f15_model STATIC
 target_include_directories(f15_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                      PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(f15_model PUBLIC Eigen3::Eigen)
+# Never fuse a multiply and an add: the batched alpha polynomials must give the families' bits in
+# every instruction set, AVX-512 (which has fused multiply-add) included. GCC does not contract in
+# ISO C++ mode anyway; Clang would.
+target_compile_options(f15_model PRIVATE -ffp-contract=off)
 
 # glibc's vector math library (libmvec, part of libc6-dev on x86-64) for the state angles'
 # sines and cosines (src/sin_cos_batch.cpp); without it the model falls back to libm.

@@ -17,6 +17,7 @@
 #include <unistd.h>
 #include <vector>
 
+#include "alpha_polynomials.hpp"
 #include "f15/model/fast_model.hpp"
 #include "f15/reference/model.hpp"
 
@@ -31,6 +32,14 @@ constexpr double kTargetReferenceOverFast = 20.0;   // the issue: the fast form 
 constexpr double kTargetJacobianOverFast = 4.0;     // the issue: the full Jacobian costs <= 4 RHS
 constexpr int kRepetitions = 20;                    // median and minimum of 20 repetitions:
 constexpr double kMinTimeSeconds = 0.05;            // the minimum resists a busy 2-core machine best
+
+// The instruction set the fast form's alpha polynomials run in (AVX-512 halves their cost).
+const char* batch_instruction_set() {
+    using Isa = model::AlphaPolynomials::InstructionSet;
+    if (model::AlphaPolynomials::cpu_supports(Isa::avx512)) return "AVX-512";
+    if (model::AlphaPolynomials::cpu_supports(Isa::avx)) return "AVX";
+    return "SSE2";
+}
 
 // The model inputs in both forms' types, built once so that conversion is not timed.
 struct Sample {
@@ -233,7 +242,8 @@ int main(int argc, char** argv) {
     }
     // Real time is what the analysis waits for; CPU time is printed too because on a shared
     // machine it is the steadier of the two (it excludes time spent descheduled).
-    std::printf("\nns per evaluation over %d states (median of the repetitions)\n", kSampleSize);
+    std::printf("\nns per evaluation over %d states (median of the repetitions); alpha polynomial batch in %s\n",
+                kSampleSize, batch_instruction_set());
     std::printf("%-5s %16s %12s %12s %15s %15s\n", "clock", "reference_rhs_ns", "fast_rhs_ns", "jacobian_ns",
                 "ratio_ref_fast", "ratio_jac_fast");
     print_summary("real", ref.real_ns / kSampleSize, fast.real_ns / kSampleSize, jac.real_ns / kSampleSize);

@@ -21,6 +21,7 @@
 #include <utility>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -119,12 +120,12 @@ FastForm batched(Fh h, Fhd hd) {
     using Seq = std::make_index_sequence<arity(Fh{})>;
     using f15::model::AlphaPolynomials;
     return {[h](const Tables& t, const Args& a) {
-                alignas(32) double H[AlphaPolynomials::kValues];
+                alignas(64) double H[AlphaPolynomials::kValues];
                 t.alpha->evaluate(a[0], H);
                 return call_with_args(h, a, Seq{}, t.E, static_cast<D>(H));
             },
             [hd](const Tables& t, const Args& a, double* out) {
-                alignas(32) double H[AlphaPolynomials::kValues], DH[AlphaPolynomials::kValues];
+                alignas(64) double H[AlphaPolynomials::kValues], DH[AlphaPolynomials::kValues];
                 t.alpha->evaluate_with_slopes(a[0], H, DH);
                 return call_with_args_out(hd, a, Seq{}, t.E, H, DH, out);
             }};
@@ -517,7 +518,7 @@ TEST_CASE("fast form partials match 50-digit central differences away from break
 
 TEST_CASE("the batched families (alpha polynomials evaluated together) equal the families bit for bit",
           "[crosscheck][families][fast][batch]") {
-    // AlphaPolynomials runs the families' own Horner steps four lanes at a time; NAME_h and
+    // AlphaPolynomials runs the families' own Horner steps eight lanes at a time; NAME_h and
     // NAME_hd read them. Equality is exact: the same IEEE operations on the same doubles.
     int families = 0, compared = 0;
     for (const std::string& family : spec().family_names()) {
@@ -540,6 +541,47 @@ TEST_CASE("the batched families (alpha polynomials evaluated together) equal the
     CHECK(families == 23);  // every family with a polynomial in RAL (all but CFX1, EPA02S, EPA02L)
     std::cout << "\n[crosscheck] batched families: " << families << " families, " << compared
               << " points (breakpoints +/- 3 ulps and random), values and partials bit-identical\n";
+}
+
+TEST_CASE("the alpha polynomial batch gives the same bits in every instruction set the CPU has",
+          "[crosscheck][families][fast][batch]") {
+    // FastModel uses the widest (AVX-512, else AVX, else SSE2): the test above holds that one to
+    // the families; this one holds the narrower ones to it, so that a machine of another kind
+    // computes the same model. At every RAL the families' points visit.
+    using f15::model::AlphaPolynomials;
+    using Isa = AlphaPolynomials::InstructionSet;
+    const AlphaPolynomials& alpha = *slots().alpha;
+    std::vector<double> rals;
+    for (const std::string& family : spec().family_names()) {
+        if (!forms().at(family).batched.value) continue;
+        for (const Point& p : points(family)) rals.push_back(p.args[0]);
+    }
+    int sets = 0;
+    for (const Isa isa : {Isa::sse2, Isa::avx, Isa::avx512}) {
+        if (!AlphaPolynomials::cpu_supports(isa)) {
+            CHECK_THROWS_AS(alpha.evaluate(0.1, std::vector<double>(AlphaPolynomials::kValues).data(), isa),
+                            std::invalid_argument);
+            continue;
+        }
+        ++sets;
+        long mismatches = 0;
+        for (const double ral : rals) {
+            alignas(64) double H[AlphaPolynomials::kValues], DH[AlphaPolynomials::kValues];
+            alignas(64) double Hi[AlphaPolynomials::kValues], Hs[AlphaPolynomials::kValues], DHs[AlphaPolynomials::kValues];
+            alpha.evaluate_with_slopes(ral, H, DH);
+            alpha.evaluate(ral, Hi, isa);
+            alpha.evaluate_with_slopes(ral, Hs, DHs, isa);
+            const std::size_t bytes = gen::kAlphaLaneCount * sizeof(double);
+            mismatches += std::memcmp(H, Hi, bytes) != 0;
+            mismatches += std::memcmp(H, Hs, bytes) != 0;
+            mismatches += std::memcmp(DH, DHs, bytes) != 0;
+        }
+        INFO("instruction set " << static_cast<int>(isa));
+        CHECK(mismatches == 0);
+    }
+    CHECK(sets >= 1);  // SSE2 is x86-64's baseline
+    std::cout << "\n[crosscheck] alpha polynomial batch: " << sets << " instruction sets, " << rals.size()
+              << " values of RAL, values and slopes bit-identical\n";
 }
 
 TEST_CASE("the fast CMMQ_NEW (re-expanded, double) matches the 50-digit spec", "[crosscheck][families][fast]") {

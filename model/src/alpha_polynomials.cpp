@@ -1,20 +1,25 @@
 #include "alpha_polynomials.hpp"
 
+#include <stdexcept>
+
 namespace f15::model {
 namespace {
 
 // Lanes are passed only between inlined functions of one target, so the ABI note is moot.
 #pragma GCC diagnostic ignored "-Wpsabi"
 
-// Four doubles as one value: GCC and Clang compile arithmetic on it to two SSE2 instructions, or
-// to one AVX instruction in the AVX version below. Plain IEEE multiplies and adds either way (no
-// fused multiply-add: neither target has one), so both versions give the same bits.
-using Lanes = double __attribute__((vector_size(32)));
+// Eight doubles as one AVX-512 register, four as one AVX register (or two SSE2 ones: GCC and Clang
+// split the arithmetic). Plain IEEE multiplies and adds in each (the library is compiled with
+// -ffp-contract=off, so AVX-512's fused multiply-add is never formed), so every version gives the
+// same bits. A block of eight is run as two sets of four where AVX-512 is missing (a 64-byte
+// vector type compiled for AVX went through memory: measured 165 ns a RHS against 106).
+using Lanes8 = double __attribute__((vector_size(64)));
+using Lanes4 = double __attribute__((vector_size(32)));
 
 }  // namespace
 
 AlphaPolynomials::AlphaPolynomials(const double* E) {
-    static_assert(kWidth * sizeof(double) == sizeof(Lanes));
+    static_assert(kWidth * sizeof(double) == sizeof(Lanes8));
     blocks_.fill(Block{});  // unused lanes: zero polynomials about 0
     slope_blocks_.fill(Block{});
     for (std::size_t i = 0; i < generated::kAlphaLaneCount; ++i) {
@@ -35,73 +40,119 @@ namespace {
 using Block = AlphaPolynomials::Block;
 constexpr int kBlocks = AlphaPolynomials::kBlocks;
 
-// A block's degree is its first lane's (the lanes are sorted by descending degree), known when
-// compiling. Slope blocks: the derivative polynomials, one degree less.
-constexpr int block_degree(int b, int less) { return generated::kAlphaLanes[b * AlphaPolynomials::kWidth].degree - less; }
-static_assert(block_degree(0, 0) <= AlphaPolynomials::kMaxDegree, "the largest degree fits a block");
-static_assert(block_degree(kBlocks - 1, 1) >= 0, "every lane has degree >= 1");
+// A set of lanes (a block, or half a block) has its first lane's degree: the lanes are sorted by
+// descending degree, and that is known when compiling. Slope blocks: one degree less.
+constexpr int lane_degree(int lane, int less) { return generated::kAlphaLanes[lane].degree - less; }
+static_assert(lane_degree(0, 0) <= AlphaPolynomials::kMaxDegree, "the largest degree fits a block");
+static_assert(lane_degree(generated::kAlphaLaneCount - 1, 1) >= 0, "every lane has degree >= 1");
 
-[[gnu::always_inline]] inline Lanes load(const double* p) {
-    Lanes v;
-    __builtin_memcpy(&v, p, sizeof(Lanes));
+template <class V>
+[[gnu::always_inline]] inline V load(const double* p) {
+    V v;
+    __builtin_memcpy(&v, p, sizeof(V));
     return v;
 }
 
-// Horner on every block: h = c[n]; h = h * x + c[k] for k = n-1 .. 0, as the scalar families
-// compute c[k] + x * (...); the step k of all blocks of degree > k side by side (unrolled, the
-// test is decided when compiling), so that the independent chains overlap. Less = 1 for the
-// slope blocks.
-template <int Less>
+// Horner on every set of lanes: h = c[n]; h = h * x + c[k] for k = n-1 .. 0, as the scalar
+// families compute c[k] + x * (...); the step k of all sets of degree > k side by side (unrolled,
+// the test is decided when compiling), so that the independent chains overlap. V: eight or four
+// lanes a set; Less = 1 for the slope blocks.
+template <int Less, class V>
 [[gnu::always_inline]] inline void horner_blocks(const Block* blocks, double RAL, double* H) {
-    Lanes x[kBlocks], h[kBlocks];
-    for (int b = 0; b < kBlocks; ++b) {
-        x[b] = RAL - load(blocks[b].centre);
-        h[b] = load(blocks[b].c[block_degree(b, Less)]);
+    constexpr int kLanes = sizeof(V) / sizeof(double), kPerBlock = AlphaPolynomials::kWidth / kLanes;
+    constexpr int kSets = kBlocks * kPerBlock;
+    static_assert(AlphaPolynomials::kWidth % kLanes == 0);
+    // Lane s * kLanes of the coefficient row c[k] of set s's block.
+    auto at = [](int s, const double(&row)[AlphaPolynomials::kWidth]) { return row + (s % kPerBlock) * kLanes; };
+    auto degree = [](int s) { return s * kLanes < int(generated::kAlphaLaneCount) ? lane_degree(s * kLanes, Less) : 0; };
+    V x[kSets], h[kSets];
+    for (int s = 0; s < kSets; ++s) {
+        const Block& b = blocks[s / kPerBlock];
+        x[s] = RAL - load<V>(at(s, b.centre));
+        h[s] = load<V>(at(s, b.c[degree(s)]));
     }
 #pragma GCC unroll 16
     for (int k = AlphaPolynomials::kMaxDegree - 1; k >= 0; --k) {
 #pragma GCC unroll 16
-        for (int b = 0; b < kBlocks; ++b) {
-            if (k < block_degree(b, Less)) h[b] = h[b] * x[b] + load(blocks[b].c[k]);
+        for (int s = 0; s < kSets; ++s) {
+            if (k < degree(s)) h[s] = h[s] * x[s] + load<V>(at(s, blocks[s / kPerBlock].c[k]));
         }
     }
-    for (int b = 0; b < kBlocks; ++b) __builtin_memcpy(H + b * AlphaPolynomials::kWidth, &h[b], sizeof(Lanes));
+    for (int s = 0; s < kSets; ++s) __builtin_memcpy(H + s * kLanes, &h[s], sizeof(V));
 }
 
-// The same code compiled twice, for AVX and for the baseline (SSE2), chosen at run time: the same
-// IEEE operations in either (no fused multiply-add), so the same bits.
-__attribute__((target("avx"))) void horner_all_avx(const Block* blocks, double RAL, double* H) {
-    horner_blocks<0>(blocks, RAL, H);
+// The same code compiled for AVX-512, AVX and the baseline (SSE2), chosen at run time.
+using Isa = AlphaPolynomials::InstructionSet;
+__attribute__((target("avx512f"))) void horner_all_avx512(const Block* blocks, double RAL, double* H) {
+    horner_blocks<0, Lanes8>(blocks, RAL, H);
 }
-void horner_all_sse2(const Block* blocks, double RAL, double* H) { horner_blocks<0>(blocks, RAL, H); }
+__attribute__((target("avx"))) void horner_all_avx(const Block* blocks, double RAL, double* H) {
+    horner_blocks<0, Lanes4>(blocks, RAL, H);
+}
+void horner_all_sse2(const Block* blocks, double RAL, double* H) { horner_blocks<0, Lanes4>(blocks, RAL, H); }
+__attribute__((target("avx512f"))) void horner_all_with_slopes_avx512(const Block* blocks, const Block* slopes,
+                                                                      double RAL, double* H, double* DH) {
+    horner_blocks<0, Lanes8>(blocks, RAL, H);
+    horner_blocks<1, Lanes8>(slopes, RAL, DH);
+}
 __attribute__((target("avx"))) void horner_all_with_slopes_avx(const Block* blocks, const Block* slopes, double RAL,
                                                                double* H, double* DH) {
-    horner_blocks<0>(blocks, RAL, H);
-    horner_blocks<1>(slopes, RAL, DH);
+    horner_blocks<0, Lanes4>(blocks, RAL, H);
+    horner_blocks<1, Lanes4>(slopes, RAL, DH);
 }
 void horner_all_with_slopes_sse2(const Block* blocks, const Block* slopes, double RAL, double* H, double* DH) {
-    horner_blocks<0>(blocks, RAL, H);
-    horner_blocks<1>(slopes, RAL, DH);
+    horner_blocks<0, Lanes4>(blocks, RAL, H);
+    horner_blocks<1, Lanes4>(slopes, RAL, DH);
 }
 
-bool cpu_has_avx() {
-    static const bool avx = [] {
+// The widest instruction set the CPU (and the operating system's saved register state) supports.
+Isa widest_supported() {
+    static const Isa isa = [] {
         __builtin_cpu_init();
-        return __builtin_cpu_supports("avx") != 0;
+        if (__builtin_cpu_supports("avx512f")) return Isa::avx512;
+        if (__builtin_cpu_supports("avx")) return Isa::avx;
+        return Isa::sse2;
     }();
-    return avx;
+    return isa;
+}
+
+void run(Isa isa, const Block* blocks, double RAL, double* H) {
+    switch (isa) {
+        case Isa::avx512: return horner_all_avx512(blocks, RAL, H);
+        case Isa::avx: return horner_all_avx(blocks, RAL, H);
+        case Isa::sse2: return horner_all_sse2(blocks, RAL, H);
+    }
+}
+void run(Isa isa, const Block* blocks, const Block* slopes, double RAL, double* H, double* DH) {
+    switch (isa) {
+        case Isa::avx512: return horner_all_with_slopes_avx512(blocks, slopes, RAL, H, DH);
+        case Isa::avx: return horner_all_with_slopes_avx(blocks, slopes, RAL, H, DH);
+        case Isa::sse2: return horner_all_with_slopes_sse2(blocks, slopes, RAL, H, DH);
+    }
+}
+void require_supported(Isa isa) {
+    if (!AlphaPolynomials::cpu_supports(isa))
+        throw std::invalid_argument("AlphaPolynomials: this CPU does not support the instruction set asked for");
 }
 
 }  // namespace
 
-void AlphaPolynomials::evaluate(double RAL, double* H) const {
-    if (cpu_has_avx()) horner_all_avx(blocks_.data(), RAL, H);
-    else horner_all_sse2(blocks_.data(), RAL, H);
-}
+bool AlphaPolynomials::cpu_supports(InstructionSet isa) { return isa <= widest_supported(); }
+
+void AlphaPolynomials::evaluate(double RAL, double* H) const { run(widest_supported(), blocks_.data(), RAL, H); }
 
 void AlphaPolynomials::evaluate_with_slopes(double RAL, double* H, double* DH) const {
-    if (cpu_has_avx()) horner_all_with_slopes_avx(blocks_.data(), slope_blocks_.data(), RAL, H, DH);
-    else horner_all_with_slopes_sse2(blocks_.data(), slope_blocks_.data(), RAL, H, DH);
+    run(widest_supported(), blocks_.data(), slope_blocks_.data(), RAL, H, DH);
+}
+
+void AlphaPolynomials::evaluate(double RAL, double* H, InstructionSet isa) const {
+    require_supported(isa);
+    run(isa, blocks_.data(), RAL, H);
+}
+
+void AlphaPolynomials::evaluate_with_slopes(double RAL, double* H, double* DH, InstructionSet isa) const {
+    require_supported(isa);
+    run(isa, blocks_.data(), slope_blocks_.data(), RAL, H, DH);
 }
 
 }  // namespace f15::model

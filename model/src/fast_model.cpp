@@ -472,11 +472,13 @@ std::array<double, 8> funx(const std::array<double, 8>& U, const Totals<double>&
     return F;
 }
 
-// FUNX and its Jacobian. dF/dU with the coefficients held (written out by hand from the lines
-// of funx) plus dF/dC times the coefficients' gradients. The alpha, beta, theta, phi states are
-// in degrees (a factor 1/DEGRAD on their derivatives), V/1000 in thousands (a factor 1000).
+// FUNX and its Jacobian, written straight into jac: dF/dC times the coefficients' gradients, column
+// by column (both column-major, so every column is contiguous), plus the explicit dF/dU with the
+// coefficients held, written out by hand from the lines of funx, entry by entry (no mostly-zero
+// matrices to clear and multiply). The alpha, beta, theta, phi states are in degrees (a factor
+// 1/DEGRAD on their derivatives), V/1000 in thousands (a factor 1000).
 std::array<double, 8> funx_with_jacobian(const std::array<double, 8>& U, const Totals<double>& C, const Trig& tr,
-                                         const CoefficientGradients& dC, Eigen::Matrix<double, 8, 16>& J) {
+                                         const CoefficientGradients& dC, Jacobians& jac) {
     const EomTerms t = eom_terms(U, C, tr);
     const std::array<double, 8> F = funx(U, C, t);
     const double V = t.V, P = t.P, Q = t.Q, R = t.R, CA = t.CA, SA = t.SA, CB = t.CB, SB = t.SB;
@@ -485,86 +487,83 @@ std::array<double, 8> funx_with_jacobian(const std::array<double, 8>& U, const T
     const double deg = 1.0 / DEGRAD;  // d(rad)/d(deg)
     constexpr double kfps = 1000.0;   // dV/d(V/1000)
 
-    // The specific forces' explicit partials (V in ft/s, angles in rad).
-    const double ax_V = K1 * C.CX + G_V2 * STHE, ax_th = -G_V * CTHE;
-    const double ay_V = K1 * C.CY - G_V2 * CTHE * SPHI, ay_th = -G_V * STHE * SPHI, ay_ph = G_V * CTHE * CPHI;
-    const double az_V = K1 * C.CZ - G_V2 * CTHE * CPHI, az_th = -G_V * STHE * CPHI, az_ph = -G_V * CTHE * SPHI;
+    // dF/d(ax, ay, az): only F1, F2 and F8 depend on the specific forces (F1 not on ay).
+    const double f1_ax = -DEGRAD * SA / CB, f1_az = DEGRAD * CA / CB;
+    const double f2_ax = -DEGRAD * SB * CA, f2_ay = DEGRAD * CB, f2_az = -DEGRAD * SB * SA;
+    const double f8_ax = U[7] * CA * CB, f8_ay = U[7] * SB, f8_az = U[7] * SA * CB;
 
-    // dF/d(ax, ay, az) and the explicit dF/dU, row by row.
-    Eigen::Matrix<double, 8, 3> Fa = Eigen::Matrix<double, 8, 3>::Zero();
-    Eigen::Matrix<double, 8, 8> Fu = Eigen::Matrix<double, 8, 8>::Zero();
+    // dF/dC times dC/d(inputs): ax, ay, az change by K1 V per unit CX, CY, CZ; F3-F5 hold their own
+    // CLM, CMM, CNM terms; F6 and F7 depend on no coefficient.
+    const double k3 = K14 * V2, k4 = K8 * V2, k5 = K17 * V2;
+    for (int k = 0; k < 16; ++k) {
+        const double* d = &dC(0, k);
+        double* j = k < 8 ? &jac.states(0, k) : &jac.params(0, k - 8);
+        const double A0 = K1V * d[0], A1 = K1V * d[1], A2 = K1V * d[2];  // d(ax, ay, az)/d(input k)
+        j[0] = f1_ax * A0 + f1_az * A2;
+        j[1] = f2_ax * A0 + f2_ay * A1 + f2_az * A2;
+        j[2] = k3 * (d[3] + K7 * d[5]);
+        j[3] = k4 * d[4];
+        j[4] = k5 * (K5 * d[3] + d[5]);
+        j[5] = 0.0;
+        j[6] = 0.0;
+        j[7] = f8_ax * A0 + f8_ay * A1 + f8_az * A2;
+    }
+
+    // The specific forces' explicit partials in theta, phi (deg) and V/1000 (per thousand ft/s).
+    const double ax_th = -G_V * CTHE * deg, ax_V = (K1 * C.CX + G_V2 * STHE) * kfps;
+    const double ay_th = -G_V * STHE * SPHI * deg, ay_ph = G_V * CTHE * CPHI * deg;
+    const double ay_V = (K1 * C.CY - G_V2 * CTHE * SPHI) * kfps;
+    const double az_th = -G_V * STHE * CPHI * deg, az_ph = -G_V * CTHE * SPHI * deg;
+    const double az_V = (K1 * C.CZ - G_V2 * CTHE * CPHI) * kfps;
+
+    StateJacobian& J = jac.states;
     // F1 = DEGRAD (q + N1/CB), N1 = -(ax + r SB) SA + (az - p SB) CA.
     const double N1 = -(ax + R * SB) * SA + (az - P * SB) * CA;
-    Fa(0, 0) = -DEGRAD * SA / CB;
-    Fa(0, 2) = DEGRAD * CA / CB;
-    Fu(0, kAlphaDeg) = DEGRAD * (-(ax + R * SB) * CA - (az - P * SB) * SA) / CB * deg;
-    Fu(0, kBetaDeg) = DEGRAD * ((-R * CB * SA - P * CB * CA) / CB + N1 * SB / (CB * CB)) * deg;
-    Fu(0, kRollRate) = -DEGRAD * SB * CA / CB;
-    Fu(0, kPitchRate) = DEGRAD;
-    Fu(0, kYawRate) = -DEGRAD * SB * SA / CB;
+    J(0, kAlphaDeg) += DEGRAD * (-(ax + R * SB) * CA - (az - P * SB) * SA) / CB * deg;
+    J(0, kBetaDeg) += DEGRAD * ((-R * CB * SA - P * CB * CA) / CB + N1 * SB / (CB * CB)) * deg;
+    J(0, kRollRate) += -DEGRAD * SB * CA / CB;
+    J(0, kPitchRate) += DEGRAD;
+    J(0, kYawRate) += -DEGRAD * SB * SA / CB;
+    J(0, kThetaDeg) += f1_ax * ax_th + f1_az * az_th;
+    J(0, kPhiDeg) += f1_az * az_ph;
+    J(0, kSpeedKfps) += f1_ax * ax_V + f1_az * az_V;
     // F2 = DEGRAD (-(ax SB + r) CA + ay CB - (az SB - p) SA).
-    Fa(1, 0) = -DEGRAD * SB * CA;
-    Fa(1, 1) = DEGRAD * CB;
-    Fa(1, 2) = -DEGRAD * SB * SA;
-    Fu(1, kAlphaDeg) = DEGRAD * ((ax * SB + R) * SA - (az * SB - P) * CA) * deg;
-    Fu(1, kBetaDeg) = DEGRAD * (-ax * CB * CA - ay * SB - az * CB * SA) * deg;
-    Fu(1, kRollRate) = DEGRAD * SA;
-    Fu(1, kYawRate) = -DEGRAD * CA;
+    J(1, kAlphaDeg) += DEGRAD * ((ax * SB + R) * SA - (az * SB - P) * CA) * deg;
+    J(1, kBetaDeg) += DEGRAD * (-ax * CB * CA - ay * SB - az * CB * SA) * deg;
+    J(1, kRollRate) += DEGRAD * SA;
+    J(1, kYawRate) += -DEGRAD * CA;
+    J(1, kThetaDeg) += f2_ax * ax_th + f2_ay * ay_th + f2_az * az_th;
+    J(1, kPhiDeg) += f2_ay * ay_ph + f2_az * az_ph;
+    J(1, kSpeedKfps) += f2_ax * ax_V + f2_ay * ay_V + f2_az * az_V;
     // F3, F4, F5: the moment equations (no ax, ay, az).
-    Fu(2, kRollRate) = K13 * Q;
-    Fu(2, kPitchRate) = -K12 * R + K13 * P;
-    Fu(2, kYawRate) = -K12 * Q;
-    Fu(2, kSpeedKfps) = 2.0 * K14 * (C.CLM + K7 * C.CNM) * V * kfps;
-    Fu(3, kRollRate) = K9 * R - 2.0 * K10 * P;
-    Fu(3, kYawRate) = K9 * P + 2.0 * K10 * R;
-    Fu(3, kSpeedKfps) = 2.0 * K8 * C.CMM * V * kfps;
-    Fu(4, kRollRate) = K15 * Q;
-    Fu(4, kPitchRate) = K15 * P - K16 * R;
-    Fu(4, kYawRate) = -K16 * Q;
-    Fu(4, kSpeedKfps) = 2.0 * K17 * (K5 * C.CLM + C.CNM) * V * kfps;
+    J(2, kRollRate) += K13 * Q;
+    J(2, kPitchRate) += -K12 * R + K13 * P;
+    J(2, kYawRate) += -K12 * Q;
+    J(2, kSpeedKfps) += 2.0 * K14 * (C.CLM + K7 * C.CNM) * V * kfps;
+    J(3, kRollRate) += K9 * R - 2.0 * K10 * P;
+    J(3, kYawRate) += K9 * P + 2.0 * K10 * R;
+    J(3, kSpeedKfps) += 2.0 * K8 * C.CMM * V * kfps;
+    J(4, kRollRate) += K15 * Q;
+    J(4, kPitchRate) += K15 * P - K16 * R;
+    J(4, kYawRate) += -K16 * Q;
+    J(4, kSpeedKfps) += 2.0 * K17 * (K5 * C.CLM + C.CNM) * V * kfps;
     // F6 = DEGRAD (q CPHI - r SPHI).
-    Fu(5, kPitchRate) = DEGRAD * CPHI;
-    Fu(5, kYawRate) = -DEGRAD * SPHI;
-    Fu(5, kPhiDeg) = DEGRAD * (-Q * SPHI - R * CPHI) * deg;
+    J(5, kPitchRate) = DEGRAD * CPHI;
+    J(5, kYawRate) = -DEGRAD * SPHI;
+    J(5, kPhiDeg) = DEGRAD * (-Q * SPHI - R * CPHI) * deg;
     // F7 = DEGRAD (p + TTHE (q SPHI + r CPHI)).
-    Fu(6, kRollRate) = DEGRAD;
-    Fu(6, kPitchRate) = DEGRAD * TTHE * SPHI;
-    Fu(6, kYawRate) = DEGRAD * TTHE * CPHI;
-    Fu(6, kThetaDeg) = DEGRAD * (Q * SPHI + R * CPHI) / (CTHE * CTHE) * deg;
-    Fu(6, kPhiDeg) = DEGRAD * TTHE * (Q * CPHI - R * SPHI) * deg;
-    // F8 = U8 W, W = (ax CA + az SA) CB + ay SB.
+    J(6, kRollRate) = DEGRAD;
+    J(6, kPitchRate) = DEGRAD * TTHE * SPHI;
+    J(6, kYawRate) = DEGRAD * TTHE * CPHI;
+    J(6, kThetaDeg) = DEGRAD * (Q * SPHI + R * CPHI) / (CTHE * CTHE) * deg;
+    J(6, kPhiDeg) = DEGRAD * TTHE * (Q * CPHI - R * SPHI) * deg;
+    // F8 = U8 W, W = (ax CA + az SA) CB + ay SB: the explicit U8 factor, then the forces' V dependence.
     const double W = (ax * CA + az * SA) * CB + ay * SB;
-    Fa(7, 0) = U[7] * CA * CB;
-    Fa(7, 1) = U[7] * SB;
-    Fa(7, 2) = U[7] * SA * CB;
-    Fu(7, kAlphaDeg) = U[7] * (-ax * SA + az * CA) * CB * deg;
-    Fu(7, kBetaDeg) = U[7] * (-(ax * CA + az * SA) * SB + ay * CB) * deg;
-    Fu(7, kSpeedKfps) = W;  // the explicit U8 factor; the forces' V dependence is added below
-
-    // ax, ay, az depend on theta, phi and V explicitly, and on CX, CY, CZ.
-    Eigen::Matrix<double, 3, 8> Au = Eigen::Matrix<double, 3, 8>::Zero();
-    Au(0, kThetaDeg) = ax_th * deg;
-    Au(0, kSpeedKfps) = ax_V * kfps;
-    Au(1, kThetaDeg) = ay_th * deg;
-    Au(1, kPhiDeg) = ay_ph * deg;
-    Au(1, kSpeedKfps) = ay_V * kfps;
-    Au(2, kThetaDeg) = az_th * deg;
-    Au(2, kPhiDeg) = az_ph * deg;
-    Au(2, kSpeedKfps) = az_V * kfps;
-    // dF/dC: through ax, ay, az (K1 V per unit CX, CY, CZ), and the moment equations' own
-    // CLM, CMM, CNM terms (rows 3-5), written out rather than as mostly-zero products: only
-    // F1, F2 and F8 (rows 0, 1, 7 of Fa) depend on ax, ay, az, and F6, F7 on no coefficient.
-    const Eigen::Matrix<double, 3, 16> dA = K1V * dC.topRows<3>();  // d(ax, ay, az)/d(inputs)
-    J.row(2) = (K14 * V2) * (dC.row(3) + K7 * dC.row(5));
-    J.row(3) = (K8 * V2) * dC.row(4);
-    J.row(4) = (K17 * V2) * (K5 * dC.row(3) + dC.row(5));
-    J.row(5).setZero();
-    J.row(6).setZero();
-    for (const int i : {0, 1, 7}) {
-        J.row(i) = Fa(i, 0) * dA.row(0) + Fa(i, 1) * dA.row(1) + Fa(i, 2) * dA.row(2);
-        Fu.row(i) += Fa(i, 0) * Au.row(0) + Fa(i, 1) * Au.row(1) + Fa(i, 2) * Au.row(2);
-    }
-    J.leftCols<8>() += Fu;
+    J(7, kAlphaDeg) += U[7] * (-ax * SA + az * CA) * CB * deg;
+    J(7, kBetaDeg) += U[7] * (-(ax * CA + az * SA) * SB + ay * CB) * deg;
+    J(7, kThetaDeg) += f8_ax * ax_th + f8_ay * ay_th + f8_az * az_th;
+    J(7, kPhiDeg) += f8_ay * ay_ph + f8_az * az_ph;
+    J(7, kSpeedKfps) += W + (f8_ax * ax_V + f8_ay * ay_V + f8_az * az_V);
     return F;
 }
 
@@ -593,7 +592,7 @@ StateVector FastModel::rhs(const StateVector& u, const ParamVector& p, Coefficie
     // The alpha polynomials first, then the trigonometry: the two longest chains of the evaluation,
     // started in this order, overlap best (measured: about 10 ns an evaluation against the other
     // order). RAL as aero_coeff forms it.
-    alignas(32) double H[AlphaPolynomials::kValues];
+    alignas(64) double H[AlphaPolynomials::kValues];
     alpha_polynomials_->evaluate(U[kAlphaDeg] / DEGRAD, H);
     const Trig tr = trig(U, PAR);
     const Totals<double> C = coeff(variant_, expanded_.data(), H, U, PAR, tr);
@@ -605,15 +604,12 @@ StateVector FastModel::rhs_and_jacobians(const StateVector& u, const ParamVector
                                          Coefficients* coefficients) const {
     const std::array<double, 8> U = to_array(u), PAR = to_array(p);
     CoefficientGradients dC;
-    alignas(32) double H[AlphaPolynomials::kValues], DH[AlphaPolynomials::kValues];
+    alignas(64) double H[AlphaPolynomials::kValues], DH[AlphaPolynomials::kValues];
     alpha_polynomials_->evaluate_with_slopes(U[kAlphaDeg] / DEGRAD, H, DH);  // first, as in rhs
     const Trig tr = trig(U, PAR);
     const Totals<double> C = coeff_with_gradients(variant_, expanded_.data(), U, PAR, H, DH, tr, dC);
     if (coefficients) *coefficients = as_coefficients(C);
-    Eigen::Matrix<double, 8, 16> J;
-    const auto F = funx_with_jacobian(U, C, tr, dC, J);
-    jac.states = J.leftCols<8>();
-    jac.params = J.rightCols<8>();
+    const auto F = funx_with_jacobian(U, C, tr, dC, jac);
     return StateVector(F.data());
 }
 
