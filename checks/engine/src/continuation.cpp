@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "f15/engine/hopf.hpp"
+#include "illinois.hpp"
 
 namespace f15::engine {
 
@@ -129,37 +130,13 @@ private:
     // with psi closest to 0 once the bracket is narrower than the location tolerance in lambda.
     template <class Psi>
     Eval locate(const Eval& base, const Eval& end, double h, Psi psi) const {
-        double a = 0.0, b = h, fa = psi(base), fb = psi(end);
-        Eval ea = base, eb = end;
-        int side = 0;
-        for (int it = 0; it < 80; ++it) {
-            if (std::abs(lambda_of(eb.x) - lambda_of(ea.x)) <= s_.locate_tolerance &&
-                (eb.x - ea.x).lpNorm<Eigen::Infinity>() <= 1e3 * s_.locate_tolerance)
-                break;
-            double c = (fa * b - fb * a) / (fa - fb);
-            if (!(c > a && c < b)) c = 0.5 * (a + b);
-            const auto ec = point_at(base, c);
-            if (!ec) {  // corrector trouble inside the step: fall back to bisection
-                c = 0.5 * (a + b);
-                const auto em = point_at(base, c);
-                if (!em) break;
-                const double fm = psi(*em);
-                if ((fm < 0) == (fa < 0)) { a = c; fa = fm; ea = *em; } else { b = c; fb = fm; eb = *em; }
-                continue;
-            }
-            const double fc = psi(*ec);
-            if (fc == 0.0) return *ec;
-            if ((fc < 0) == (fa < 0)) {
-                a = c; fa = fc; ea = *ec;
-                if (side == -1) fb /= 2;
-                side = -1;
-            } else {
-                b = c; fb = fc; eb = *ec;
-                if (side == +1) fa /= 2;
-                side = +1;
-            }
-        }
-        return std::abs(fa) < std::abs(fb) ? ea : eb;
+        const auto converged = [this](const Eval& ea, const Eval& eb, double, double) {
+            return std::abs(lambda_of(eb.x) - lambda_of(ea.x)) <= s_.locate_tolerance &&
+                   (eb.x - ea.x).lpNorm<Eigen::Infinity>() <= 1e3 * s_.locate_tolerance;
+        };
+        const auto at = [this, &base](double c) { return point_at(base, c); };
+        return detail::illinois_locate(base, end, h, at, psi, converged,
+                                       {.max_iterations = 80, .bisect_on_failure = true});
     }
 
     SpecialPoint make_special(PointType type, const Eval& e, const Eval& before, const Eval& after) const {

@@ -18,6 +18,7 @@
 
 #include "f15/engine/condensed_solver.hpp"
 #include "f15/engine/continuation.hpp"
+#include "illinois.hpp"
 
 namespace f15::engine {
 
@@ -258,28 +259,12 @@ private:
     // Regula falsi (Illinois) on psi along the step A -> B of length h, to the location tolerance.
     template <class Psi>
     CyclePoint locate(const CyclePoint& A, const CyclePoint& B, double h, Psi psi) const {
-        double a = 0.0, b = h, fa = psi(A), fb = psi(B);
-        CyclePoint ea = A, eb = B;
-        int side = 0;
-        for (int it = 0; it < 60; ++it) {
-            if (std::abs(eb.x[iL()] - ea.x[iL()]) <= s_.locate_tolerance && std::abs(b - a) <= 1e2 * s_.locate_tolerance) break;
-            double c = (fa * b - fb * a) / (fa - fb);
-            if (!(c > a && c < b) || !std::isfinite(c)) c = 0.5 * (a + b);
-            const auto ec = point_at(A, c);
-            if (!ec) break;
-            const double fc = psi(*ec);
-            if (fc == 0.0) return *ec;
-            if ((fc < 0) == (fa < 0)) {
-                a = c; fa = fc; ea = *ec;
-                if (side == -1) fb /= 2;
-                side = -1;
-            } else {
-                b = c; fb = fc; eb = *ec;
-                if (side == +1) fa /= 2;
-                side = +1;
-            }
-        }
-        return std::abs(fa) < std::abs(fb) ? ea : eb;
+        const auto converged = [this](const CyclePoint& ea, const CyclePoint& eb, double a, double b) {
+            return std::abs(eb.x[iL()] - ea.x[iL()]) <= s_.locate_tolerance &&
+                   std::abs(b - a) <= 1e2 * s_.locate_tolerance;
+        };
+        const auto at = [this, &A](double c) { return point_at(A, c); };
+        return detail::illinois_locate(A, B, h, at, psi, converged, {.max_iterations = 60});
     }
 
     // The nontrivial multiplier that decides a test, by what it is near.

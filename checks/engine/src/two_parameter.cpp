@@ -13,6 +13,7 @@
 
 #include "f15/engine/continuation.hpp"
 #include "f15/engine/hopf.hpp"
+#include "illinois.hpp"
 
 namespace f15::engine {
 
@@ -236,30 +237,14 @@ private:
     }
 
     // Regula falsi (Illinois) on psi along the step base -> end (length h), to the location
-    // tolerance in |da| + |db|.
+    // tolerance in |da| + |db|, with a bisection now and then.
     template <class Psi>
     Eval locate(const Eval& base, const Eval& end, double h, Psi psi) const {
-        double lo = 0.0, hi = h, flo = psi(base), fhi = psi(end);
-        Eval elo = base, ehi = end;
-        int side = 0;
-        for (int it = 0; it < 100 && param_distance(elo, ehi) > s_.locate_tolerance; ++it) {
-            double c = (flo * hi - fhi * lo) / (flo - fhi);
-            if (!(c > lo && c < hi) || it % 8 == 7) c = 0.5 * (lo + hi);  // a bisection now and then
-            const auto ec = point_at(base, c);
-            if (!ec) break;
-            const double fc = psi(*ec);
-            if (fc == 0.0) return *ec;
-            if ((fc < 0) == (flo < 0)) {
-                lo = c; flo = fc; elo = *ec;
-                if (side == -1) fhi /= 2;
-                side = -1;
-            } else {
-                hi = c; fhi = fc; ehi = *ec;
-                if (side == +1) flo /= 2;
-                side = +1;
-            }
-        }
-        return std::abs(flo) < std::abs(fhi) ? elo : ehi;
+        const auto converged = [this](const Eval& elo, const Eval& ehi, double, double) {
+            return !(param_distance(elo, ehi) > s_.locate_tolerance);
+        };
+        const auto at = [this, &base](double c) { return point_at(base, c); };
+        return detail::illinois_locate(base, end, h, at, psi, converged, {.max_iterations = 100, .bisect_every = 8});
     }
 
     CurvePoint point_of(const Eval& e) const {
