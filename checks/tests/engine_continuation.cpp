@@ -4,6 +4,7 @@
 
 #include "engine_problems.hpp"
 #include "f15/engine/continuation.hpp"
+#include "f15/engine/hopf.hpp"
 
 using namespace f15;
 using engine::PointType;
@@ -88,6 +89,43 @@ TEST_CASE("Hopf normal form: HB at l = 0 with frequency 1 and the known Lyapunov
         CHECK(hbs[0].lyapunov1 == Approx(2.0 * sigma).epsilon(1e-6));
         CHECK(hbs[0].unstable_before == 0);
         CHECK(hbs[0].unstable_after == 2);
+    }
+}
+
+TEST_CASE("at a kink of the Jacobian the first Lyapunov coefficient is not defined", "[engine][hopf]") {
+    // x' = l x - y + k |x| - x r2, y' = x + l y + k |x| - y r2: continuous, but the Jacobian jumps
+    // by 2k across x = 0, where the equilibrium sits for every l (as the F-15's symmetric branch
+    // sits on beta = 0). The differences across the jump grow as the steps shrink (here as
+    // 1/step^2: l1 -4.4e8, and a quarter of it at twice the steps); without the kink (k = 0)
+    // the two agree, and the point is a supercritical Hopf point with l1 = -2.
+    for (const double k : {0.0, 0.5}) {
+        const auto p = checks::make_problem(2, [k](const Vector& u, double l, Vector& f, engine::Matrix& fu, Vector& fl) {
+            const double x = u[0], y = u[1], r2 = x * x + y * y, sx = x > 0 ? 1.0 : (x < 0 ? -1.0 : 0.0);
+            f.resize(2);
+            f << l * x - y + k * std::abs(x) - x * r2, x + l * y + k * std::abs(x) - y * r2;
+            fu.resize(2, 2);
+            fu << l + k * sx - (r2 + 2 * x * x), -1 - 2 * x * y, 1 + k * sx - 2 * x * y, l - (r2 + 2 * y * y);
+            fl.resize(2);
+            fl << x, y;
+        });
+        const auto e = engine::first_lyapunov_coefficient_checked(p, Vector::Zero(2), 0.0, 1.0);
+        INFO("k = " << k << ": l1 " << e.value << ", at twice the steps " << e.at_double_steps);
+        if (k == 0.0) {
+            CHECK(e.defined());
+            CHECK(e.value == Approx(-2.0).epsilon(1e-6));
+        } else {
+            CHECK_FALSE(e.defined());
+            CHECK(std::abs(e.value) > 1.5 * std::abs(e.at_double_steps));
+        }
+        // The continuation reports the Hopf point with l1 NaN and says why.
+        engine::ContinuationSettings s;
+        s.lambda_min = -1.0;
+        s.lambda_max = 1.0;
+        s.ds = 0.1;
+        const auto hbs = of_type(engine::continue_branch(p, Vector::Zero(2), -1.0, s), PointType::HB);
+        REQUIRE(hbs.size() == 1);
+        CHECK(std::isnan(hbs[0].lyapunov1) == (k != 0.0));
+        CHECK((hbs[0].note.find("not defined") != std::string::npos) == (k != 0.0));
     }
 }
 

@@ -44,8 +44,10 @@ TEST_CASE("every cycle family of the thesis's Hopf points is traced without fail
         CHECK(triv.back() <= kWorstTrivial);
         CHECK(triv[triv.size() / 2] <= kMedianTrivial);
         // The first orbit lies on the side of the Hopf point the first Lyapunov coefficient
-        // predicts (l1 < 0: where the equilibrium is unstable).
-        CHECK(r.family.predicted_shift * r.family.first_shift > 0.0);
+        // predicts (l1 < 0: where the equilibrium is unstable); where l1 is not defined (the
+        // wing-rock Hopf point, on beta = 0) nothing is predicted.
+        if (std::isfinite(r.hopf.lyapunov1)) CHECK(r.family.predicted_shift * r.family.first_shift > 0.0);
+        else CHECK(r.family.predicted_shift == 0.0);
     }
 }
 

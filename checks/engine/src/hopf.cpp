@@ -2,7 +2,9 @@
 
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
+#include <cmath>
 #include <complex>
+#include <limits>
 
 namespace f15::engine {
 namespace {
@@ -18,7 +20,9 @@ constexpr double kStepC = 1e-4;
 
 class Derivatives {
 public:
-    Derivatives(const Problem& p, const Vector& u, double lambda) : p_(p), u_(u), lambda_(lambda) {}
+    // step_scale multiplies both steps (2 for the check of LyapunovEstimate).
+    Derivatives(const Problem& p, const Vector& u, double lambda, double step_scale = 1.0)
+        : p_(p), u_(u), lambda_(lambda), step_b_(kStepB * step_scale), step_c_(kStepC * step_scale) {}
 
     Matrix jac(const Vector& u) const {
         Vector f, fl;
@@ -30,14 +34,14 @@ public:
     Vector B(const Vector& a, const Vector& b) const {
         const double nb = b.norm();
         if (nb == 0.0) return Vector::Zero(u_.size());
-        const double h = kStepB / nb;
+        const double h = step_b_ / nb;
         return (jac(u_ + h * b) * a - jac(u_ - h * b) * a) / (2.0 * h);
     }
     // d3f[a, b, c] for real a, b, c.
     Vector C(const Vector& a, const Vector& b, const Vector& c) const {
         const double nb = b.norm(), nc = c.norm();
         if (nb == 0.0 || nc == 0.0) return Vector::Zero(u_.size());
-        const double hb = kStepC / nb, hc = kStepC / nc;
+        const double hb = step_c_ / nb, hc = step_c_ / nc;
         return (jac(u_ + hb * b + hc * c) * a - jac(u_ - hb * b + hc * c) * a - jac(u_ + hb * b - hc * c) * a +
                 jac(u_ - hb * b - hc * c) * a) / (4.0 * hb * hc);
     }
@@ -62,6 +66,7 @@ private:
     const Problem& p_;
     Vector u_;
     double lambda_;
+    double step_b_, step_c_;
 };
 
 // The eigenvector of M for the eigenvalue nearest target.
@@ -74,10 +79,12 @@ CVector eigenvector_near(const Matrix& M, Complex target) {
     return es.eigenvectors().col(best);
 }
 
-}  // namespace
-
-double first_lyapunov_coefficient(const Problem& p, const Vector& u, double lambda, double omega) {
-    const Derivatives d(p, u, lambda);
+// The formula's three terms (before the division by 2 w) with the given step scale.
+struct LyapunovTerms {
+    Complex c, b1, b2;  // <p, C(q,q,conj q)>, <p, B(q, A^-1 B(q, conj q))>, <p, B(conj q, (2iw - A)^-1 B(q,q))>
+};
+LyapunovTerms lyapunov_terms(const Problem& p, const Vector& u, double lambda, double omega, double step_scale) {
+    const Derivatives d(p, u, lambda, step_scale);
     const Matrix A = d.jac(u);
     const int n = static_cast<int>(u.size());
     const Complex iw(0.0, omega);
@@ -91,8 +98,29 @@ double first_lyapunov_coefficient(const Problem& p, const Vector& u, double lamb
     const CVector s1 = A.cast<Complex>().partialPivLu().solve(b_qqb);
     const CMatrix shifted = (Complex(2.0) * iw) * CMatrix::Identity(n, n) - A.cast<Complex>();
     const CVector s2 = shifted.partialPivLu().solve(b_qq);
-    const Complex value = pv.dot(d.C(q, q, qb)) - 2.0 * pv.dot(d.B(q, s1)) + pv.dot(d.B(qb, s2));
-    return value.real() / (2.0 * omega);
+    return {pv.dot(d.C(q, q, qb)), pv.dot(d.B(q, s1)), pv.dot(d.B(qb, s2))};
+}
+double combine(const LyapunovTerms& t, double omega) { return (t.c - 2.0 * t.b1 + t.b2).real() / (2.0 * omega); }
+
+}  // namespace
+
+double first_lyapunov_coefficient(const Problem& p, const Vector& u, double lambda, double omega) {
+    return combine(lyapunov_terms(p, u, lambda, omega, 1.0), omega);
+}
+
+bool LyapunovEstimate::defined() const {
+    return std::isfinite(value) && std::abs(value - at_double_steps) <= 1e-3 * terms + rounding;
+}
+
+LyapunovEstimate first_lyapunov_coefficient_checked(const Problem& p, const Vector& u, double lambda, double omega) {
+    const LyapunovTerms t = lyapunov_terms(p, u, lambda, omega, 1.0);
+    LyapunovEstimate e;
+    e.value = combine(t, omega);
+    e.at_double_steps = combine(lyapunov_terms(p, u, lambda, omega, 2.0), omega);
+    e.terms = (std::abs(t.c) + 2.0 * std::abs(t.b1) + std::abs(t.b2)) / (2.0 * std::abs(omega));
+    const double jacobian_size = Derivatives(p, u, lambda).jac(u).norm();
+    e.rounding = 1e3 * std::numeric_limits<double>::epsilon() * jacobian_size / (kStepC * kStepC) / (2.0 * std::abs(omega));
+    return e;
 }
 
 }  // namespace f15::engine

@@ -431,7 +431,9 @@ CycleFamily CycleContinuer::run(const HopfStart& hb) {
     const Vector t0 = normalized(pack(v, 0.0, 0.0));
     const double ds0 = s_.ds;
     const double zz = 0.5 * ds0 * ds0;  // |z|^2 for u - u* = ds v
-    if (hb.lyapunov1 != 0.0 && std::abs(family_.dRe_dlambda) > 1e-12)
+    // Where l1 is not defined (NaN: the Jacobian is not smooth at the Hopf point) the first orbit
+    // is predicted at the Hopf point's parameter and the corrector finds its shift.
+    if (std::isfinite(hb.lyapunov1) && hb.lyapunov1 != 0.0 && std::abs(family_.dRe_dlambda) > 1e-12)
         family_.predicted_shift = -zz * hb.omega * hb.lyapunov1 / family_.dRe_dlambda;
     Vector x_pred = x0 + ds0 * t0;
     x_pred[iL()] += family_.predicted_shift;

@@ -216,7 +216,9 @@ private:
             if (kappa > 0) {
                 e.critical = nearest_pair(e.stab.eigenvalues, std::sqrt(kappa));
                 const FirstParameterSlice slice(p_, x[ib()]);
-                e.l1 = first_lyapunov_coefficient(slice, u_of(x), x[ia()], std::sqrt(kappa));
+                // NaN where not defined (a kink within the difference steps): no GH is looked for there.
+                const LyapunovEstimate l1 = first_lyapunov_coefficient_checked(slice, u_of(x), x[ia()], std::sqrt(kappa));
+                e.l1 = l1.defined() ? l1.value : kNaN;
             }
             for (int i = 0; i < n_; ++i) {
                 const auto& l = e.stab.eigenvalues[i];
@@ -327,8 +329,13 @@ bool CurveTracer::scan(const Eval& A, const Eval& B, double h) {
             return true;
         }
         if ((A.det > 0) != (B.det > 0)) add_special(Codim2Type::ZH, locate(A, B, h, [](const Eval& e) { return e.det; }));
-        if (std::isfinite(A.l1) && std::isfinite(B.l1) && (A.l1 > 0) != (B.l1 > 0))
-            add_special(Codim2Type::GH, locate(A, B, h, [](const Eval& e) { return e.l1; }));
+        if (std::isfinite(A.l1) && std::isfinite(B.l1) && (A.l1 > 0) != (B.l1 > 0)) {
+            // A GH only where l1 passes through zero: where it jumps from one sign to the other
+            // across a kink of the Jacobian (not defined in between), the located point keeps an
+            // l1 of the ends' size, or none.
+            const Eval e = locate(A, B, h, [](const Eval& q) { return q.l1; });
+            if (std::abs(e.l1) <= 1e-3 * std::max(std::abs(A.l1), std::abs(B.l1))) add_special(Codim2Type::GH, e);
+        }
     }
     if (A.pairs_unstable != B.pairs_unstable) {
         const double omega = crossing_frequency(A, B);

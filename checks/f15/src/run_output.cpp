@@ -57,7 +57,8 @@ json special_points_json(const RunResult& r) {
                       {"note", sp.note}};
             if (sp.type == engine::PointType::HB) {
                 j["frequency"] = sp.frequency;
-                j["lyapunov1"] = sp.lyapunov1;
+                // null where not defined (the Jacobian not smooth at the point; the note says so)
+                j["lyapunov1"] = std::isfinite(sp.lyapunov1) ? json(sp.lyapunov1) : json(nullptr);
             }
             if (sp.type == engine::PointType::BP) j["switch_direction"] = vector_json(sp.switch_direction);
             out.push_back(j);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -48,6 +49,9 @@ json vec(const Eigen::VectorXd& v) {
     return a;
 }
 
+// A number, or NaN for null (a quantity not defined at the point, such as l1 at a kink).
+double number_or_nan(const json& j) { return j.is_null() ? std::numeric_limits<double>::quiet_NaN() : j.get<double>(); }
+
 // Which claims read which runs.
 std::map<std::string, std::vector<std::string>> claims_by_run(const json& claims) {
     std::map<std::string, std::vector<std::string>> m;
@@ -79,7 +83,7 @@ json compute_baselines() {
                           {"state", vec(sp.u)}, {"eigenvalues", ev}};
                 if (sp.type == engine::PointType::HB) {
                     p["frequency"] = sp.frequency;
-                    p["lyapunov1"] = sp.lyapunov1;
+                    p["lyapunov1"] = std::isfinite(sp.lyapunov1) ? json(sp.lyapunov1) : json(nullptr);
                 }
                 pts.push_back(p);
             }
@@ -168,6 +172,7 @@ std::vector<DriftItem> compare_baselines(const json& old_b, const json& new_b, c
         return it == touches.end() ? std::vector<std::string>{} : it->second;
     };
     auto compare = [&](const std::string& what, const std::string& run, double a, double b, double tol, bool relative) {
+        if (std::isnan(a) && std::isnan(b)) return;  // not defined in either (null in the JSON)
         const double scale = relative ? 1.0 + std::abs(a) : 1.0;
         if (!(std::abs(a - b) <= tol * scale)) out.push_back({what, a, b, tol * scale, claims_of(run), ""});
     };
@@ -205,7 +210,8 @@ std::vector<DriftItem> compare_baselines(const json& old_b, const json& new_b, c
                             np[i]["eigenvalues"][k][c], kStateTolerance, true);
             if (type == "HB") {
                 compare(label + ": frequency", run, op[i]["frequency"], np[i]["frequency"], kStateTolerance, true);
-                compare(label + ": lyapunov1", run, op[i]["lyapunov1"], np[i]["lyapunov1"], kLyapunovTolerance, true);
+                compare(label + ": lyapunov1", run, number_or_nan(op[i]["lyapunov1"]), number_or_nan(np[i]["lyapunov1"]),
+                        kLyapunovTolerance, true);
             }
         }
     }

@@ -162,6 +162,16 @@ double stable_near_hopf_then_unstable(const std::string& cycles, double window) 
     }
     return double(stable_near && unstable_later);
 }
+// The criticality of a Hopf point: the sign of its first Lyapunov coefficient (-1 supercritical,
+// +1 subcritical); where that is not defined (NaN: the Jacobian is not smooth at the point, as on
+// the symmetric branch at beta = 0), from the cycles born there: the first orbit of the family
+// stable (-1) or not (+1).
+double criticality(const SpecialPoint& hb, const std::string& cycles) {
+    if (std::isfinite(hb.lyapunov1) || std::isnan(hb.lambda)) return sign(hb.lyapunov1);
+    const auto& r = thesis_cycles(cycles);
+    if (r.family.orbits.empty()) return kNaN;
+    return r.family.orbits.front().stability.stable() ? -1.0 : 1.0;
+}
 // 1 if the family has stable orbits on the given side of its Hopf point (+1: larger parameter).
 double stable_cycles_beyond_hopf(const std::string& cycles, int side) {
     const auto& r = thesis_cycles(cycles);
@@ -201,7 +211,8 @@ double max_parameter(const std::string& run) {
 
 bool needs_cycle_families(const std::string& measure) {
     static const std::set<std::string> names = {
-        "E1.wing_rock_cycles_stable",          "E4.lower_cycles_stable_then_unstable",
+        "E1.hopf_lyapunov_sign",               "E1.wing_rock_cycles_stable",
+        "E4.lower_cycles_stable_then_unstable",
         "E4.upper_cycles_stable_then_unstable", "E6.left_spin_cycles_stable",
         "V5.oscillatory_spin_past_hopf_8p3klbf", "V5.oscillatory_spin_past_hopf_29p2klbf"};
     return names.count(measure) > 0;
@@ -211,7 +222,7 @@ const std::map<std::string, std::function<double()>>& claim_measurements() {
     static const std::map<std::string, std::function<double()>> m = {
         // Baseline elevator sweep.
         {"E1.hopf_elevator", [] { return hopf("low_alpha_elevator", 15, 25).lambda; }},
-        {"E1.hopf_lyapunov_sign", [] { return sign(hopf("low_alpha_elevator", 15, 25).lyapunov1); }},
+        {"E1.hopf_lyapunov_sign", [] { return criticality(hopf("low_alpha_elevator", 15, 25), "wing_rock_cycles"); }},
         {"E1.wing_rock_cycles_stable", [] { return stable_near_hopf_then_unstable("wing_rock_cycles", 0.2); }},
         {"E2.mid_branch_alpha", [] { return 0.5 * (alpha_extent("mid_alpha_elevator_32", false) + alpha_extent("mid_alpha_elevator_32", true)); }},
         {"E2.mid_branch_stable_points", [] { return stable_points("mid_alpha_elevator_32"); }},

@@ -44,7 +44,7 @@ struct SpecialPoint {
     Eigenvalues eigenvalues;
     int after_point = 0;         // index of the branch point it follows
     double frequency = 0.0;      // HB: imaginary part of the critical pair (rad/time)
-    double lyapunov1 = 0.0;      // HB: first Lyapunov coefficient (< 0 supercritical)
+    double lyapunov1 = 0.0;      // HB: first Lyapunov coefficient (< 0 supercritical); NaN where not defined
     int unstable_before = 0, unstable_after = 0;
     Vector switch_direction;     // BP: direction of the other branch (empty otherwise)
     std::string note;            // e.g. why the run ended (EP), which breakpoint (NS-fit)

@@ -13,4 +13,21 @@ namespace f15::engine {
 // l1 = 2 s / w. Only the sign is invariant; the value is comparable between runs of this suite.
 double first_lyapunov_coefficient(const Problem& p, const Vector& u, double lambda, double omega);
 
+// The same, computed twice: with the difference steps above and with steps twice as large. Where
+// f is three times differentiable the two agree to truncation and rounding (about 1e-8 of the
+// terms' size); where the Jacobian jumps within a step of u (the F-15's |beta| kinks: its
+// symmetric branch lies on beta = 0, where the wing-rock Hopf point is) the differences measure
+// the jump over the step and the value scales as 1/step: l1 is not defined there.
+struct LyapunovEstimate {
+    double value = 0.0;            // at the standard steps
+    double at_double_steps = 0.0;  // at steps twice as large
+    double terms = 0.0;            // the size of the formula's terms, (|C| + 2|B s1| + |B s2|) / (2 w)
+    double rounding = 0.0;         // a bound on the differences' rounding error, 1e3 eps |A| / h_C^2 / (2 w)
+    // The two agree to 1e-3 of the terms' size, or to the rounding bound where the terms vanish
+    // (at a GH point of a system without quadratic terms). Smooth points agree to about 1e-8 of
+    // the terms; at a kink the value halves when the steps double.
+    bool defined() const;
+};
+LyapunovEstimate first_lyapunov_coefficient_checked(const Problem& p, const Vector& u, double lambda, double omega);
+
 }  // namespace f15::engine

@@ -53,7 +53,7 @@ struct HopfStart {
     Vector u;               // the equilibrium at the Hopf point
     double lambda = 0.0;
     double omega = 0.0;     // frequency of the critical pair
-    double lyapunov1 = 0.0; // first Lyapunov coefficient (first_lyapunov_coefficient's scaling)
+    double lyapunov1 = 0.0; // first Lyapunov coefficient (first_lyapunov_coefficient's scaling); NaN: not defined
 };
 
 struct CycleFamily {

@@ -45,7 +45,7 @@ struct CurvePoint {
     int unstable = 0;
     double kappa = 0.0;      // Hopf: omega^2 (negative beyond a BT: a neutral saddle)
     double frequency = 0.0;  // Hopf: sqrt(kappa)
-    double lyapunov1 = 0.0;  // Hopf: first Lyapunov coefficient (hopf.hpp's normalisation)
+    double lyapunov1 = 0.0;  // Hopf: first Lyapunov coefficient (hopf.hpp's normalisation); NaN where not defined
     double cusp_test = 0.0;  // fold: <p, B(v, v)> with |p| = |v| = 1 (its sign change is a CP)
 };
 

@@ -7,7 +7,8 @@
 //   special_points.json  [{"type": LP|BP|HB|NS-fit|EP, "branch", "parameter": {"name", "value"},
 //                          "state": [8], "params": [8], "eigenvalues": [[re, im] x 8],
 //                          "unstable_before", "unstable_after", "note",
-//                          HB: "frequency", "lyapunov1"; BP: "switch_direction" [9]}]
+//                          HB: "frequency", "lyapunov1" (null where not defined: see the note);
+//                          BP: "switch_direction" [9]}]
 //   branch.csv           branch,point,<parameter>,alpha,beta,p,q,r,theta,phi,V_over_1000,unstable,stable
 #include <filesystem>
 #include <nlohmann/json.hpp>
