@@ -106,6 +106,7 @@ int run_drift(const std::string& repository, const std::string& variant, const s
         }
         const auto fresh = golden::compute_baselines();
         const auto items = golden::compare_baselines(baseline, fresh, claims);
+        if (const std::string m = golden::trigonometry_mismatch(baseline); !m.empty()) out << "f15check drift: note: " << m << "\n";
         out << "f15check drift" << (golden::model_edit_label().empty() ? "" : " (" + golden::model_edit_label() + ")") << ": "
             << items.size() << " quantities moved against golden/baselines.json\n";
         print_drift(items, out);

@@ -21,9 +21,18 @@ std::set<std::string> runs_moved(const std::vector<f15::golden::DriftItem>& item
 
 TEST_CASE("the unchanged model has no drift against golden/baselines.json", "[drift]") {
     f15::golden::set_model_edit({}, "");
-    const auto items = f15::golden::compare_baselines(f15::golden::load_baselines(), f15::golden::compute_baselines(),
-                                                      f15::golden::load_claims());
+    const auto baselines = f15::golden::load_baselines();
+    const auto items = f15::golden::compare_baselines(baselines, f15::golden::compute_baselines(), f15::golden::load_claims());
     for (const auto& d : items) std::cout << "[drift] moved: " << d.what << " " << d.old_value << " -> " << d.new_value << " " << d.note << "\n";
+    // Exact reproduction is a property of one sine and cosine kernel: on a machine with another
+    // (a CPU without AVX2 gets libmvec's SSE4 kernel) last-bit differences move some pinned
+    // quantities (38 when this machine was made to use the SSE4 kernel), which says nothing of a
+    // model edit. There the moves are printed and not asserted.
+    const std::string mismatch = f15::golden::trigonometry_mismatch(baselines);
+    if (!mismatch.empty()) {
+        WARN("not asserted: " << mismatch);
+        return;
+    }
     CHECK(items.empty());
 }
 

@@ -371,7 +371,7 @@ TEST_CASE("malformed golden files are rejected by their JSON Schema with the fie
         {"unknown event type", "baselines.json", [](json& d) { d["simulations"]["spin_rudder_antispin"]["events"][0]["type"] = "crash"; },
          "simulations.spin_rudder_antispin.events[0].type: \"crash\" is not allowed"},
         {"unknown top-level field", "baselines.json", [](json& d) { d["notes"] = "hand edit"; },
-         "notes: unknown field (allowed: curves, cycles, equilibria, model_edit, schema, simulations, written_by)"},
+         "notes: unknown field (allowed: curves, cycles, equilibria, model_edit, schema, simulations, trigonometry, written_by)"},
         {"simulations missing", "baselines.json", [](json& d) { d.erase("simulations"); }, "simulations: missing"},
     };
     const fs::path repo = temporary_repository("golden");

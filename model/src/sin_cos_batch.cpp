@@ -1,6 +1,9 @@
 #include "sin_cos_batch.hpp"
 
 #include <cmath>
+#include <string>
+
+#include "f15/model/fast_model.hpp"
 
 #if F15_HAVE_LIBMVEC
 #include <immintrin.h>
@@ -67,3 +70,20 @@ void sin_cos4(double a0, double a1, double a2, double a3, double (&s)[4], double
 }
 
 }  // namespace f15::model::detail
+
+namespace f15::model {
+
+std::string trigonometry_kernel() {
+#if F15_HAVE_LIBMVEC
+    // glibc's choice (sysdeps/x86_64/fpu/multiarch, ifunc-mathvec-*.h): the AVX entry point runs
+    // the AVX2 kernel where AVX2 and FMA are usable, else the SSE4 one twice; the SSE entry point
+    // runs the SSE4 kernel where SSE4.1 is, else scalar libm.
+    __builtin_cpu_init();
+    const bool avx = __builtin_cpu_supports("avx") != 0;
+    if (avx && __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return "libmvec AVX2";
+    if (__builtin_cpu_supports("sse4.1")) return "libmvec SSE4";
+#endif
+    return "libm";
+}
+
+}  // namespace f15::model

@@ -356,6 +356,7 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
             const json pinned = golden::load_baselines();
             const auto items = golden::compare_baselines(pinned, golden::compute_baselines(), claims);
             h << "<p>" << items.size() << " quantities moved against golden/baselines.json (written by <code>f15check bless</code>).</p>\n";
+            if (const std::string m = golden::trigonometry_mismatch(pinned); !m.empty()) h << "<p><b>Note:</b> " << esc(m) << ".</p>\n";
             if (!items.empty()) {
                 h << "<table><tr><th>quantity</th><th>baseline</th><th>now</th><th>tolerance</th><th>claims</th></tr>\n";
                 for (std::size_t i = 0; i < items.size() && i < 200; ++i) {

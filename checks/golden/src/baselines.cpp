@@ -11,6 +11,7 @@
 #include "f15/golden/scorecard.hpp"
 #include "f15/golden/thesis_runs.hpp"
 #include "f15/io/atomic_file.hpp"
+#include "f15/model/fast_model.hpp"
 #include "f15/model/generated_slots.hpp"
 
 namespace f15::golden {
@@ -142,6 +143,7 @@ json compute_baselines() {
     return {{"schema", "f15check-baselines/1"},
             {"written_by", "f15check bless (from a computed run; never edited by hand)"},
             {"model_edit", model_edit_label().empty() ? "none" : model_edit_label()},
+            {"trigonometry", model::trigonometry_kernel()},
             {"equilibria", eq},
             {"simulations", sims},
             {"curves", curves},
@@ -162,6 +164,14 @@ void write_baselines(const json& b) {
     const std::string v = golden_schema_violation(b, "f15check-baselines/1");
     if (!v.empty()) throw std::runtime_error(path.string() + " (not written): the new baselines violate their schema: " + v);
     io::write_file_atomically(path, b.dump(1) + "\n");
+}
+
+std::string trigonometry_mismatch(const json& baselines) {
+    const std::string here = model::trigonometry_kernel();
+    const std::string then = baselines.value("trigonometry", std::string("unrecorded"));
+    if (then == here) return "";
+    return "the baselines were blessed with the sine and cosine kernel '" + then + "', this machine runs '" + here +
+           "': results differ in the last bits, and some pinned quantities are sensitive to those (README, findings)";
 }
 
 std::vector<DriftItem> compare_baselines(const json& old_b, const json& new_b, const json& claims) {

@@ -3,6 +3,7 @@
 // the reference, and the exact Jacobian of F with respect to the 8 states and the 8 parameters.
 #include <array>
 #include <memory>
+#include <string>
 
 #include "f15/model/types.hpp"
 #include "f15/model/variant.hpp"
@@ -38,5 +39,10 @@ private:
     std::array<double, generated::kExpandedCount> expanded_;
     std::shared_ptr<const AlphaPolynomials> alpha_polynomials_;  // built from expanded_, immutable
 };
+
+// The sine and cosine kernel the fast form runs on this machine: "libmvec AVX2", "libmvec SSE4"
+// or "libm" (glibc picks libmvec's kernel by the CPU; the kernels differ in the last bits, so
+// results computed on machines with different kernels differ in the last bits too).
+std::string trigonometry_kernel();
 
 }  // namespace f15::model

@@ -24,6 +24,10 @@ struct DriftItem {
     std::string note;          // for structural changes (points appearing or vanishing)
 };
 
+// "" where the baselines were blessed on a machine with this machine's sine and cosine kernel
+// (model::trigonometry_kernel); else a sentence saying which differ.
+std::string trigonometry_mismatch(const nlohmann::json& baselines);
+
 // Tolerances of the comparison, from the numerics' own precision (see baselines.cpp).
 std::vector<DriftItem> compare_baselines(const nlohmann::json& old_b, const nlohmann::json& new_b,
                                          const nlohmann::json& claims);
