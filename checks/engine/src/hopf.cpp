@@ -82,6 +82,7 @@ CVector eigenvector_near(const Matrix& M, Complex target) {
 // The formula's three terms (before the division by 2 w) with the given step scale.
 struct LyapunovTerms {
     Complex c, b1, b2;  // <p, C(q,q,conj q)>, <p, B(q, A^-1 B(q, conj q))>, <p, B(conj q, (2iw - A)^-1 B(q,q))>
+    double jacobian_norm;  // |A| (Frobenius)
 };
 LyapunovTerms lyapunov_terms(const Problem& p, const Vector& u, double lambda, double omega, double step_scale) {
     const Derivatives d(p, u, lambda, step_scale);
@@ -98,7 +99,7 @@ LyapunovTerms lyapunov_terms(const Problem& p, const Vector& u, double lambda, d
     const CVector s1 = A.cast<Complex>().partialPivLu().solve(b_qqb);
     const CMatrix shifted = (Complex(2.0) * iw) * CMatrix::Identity(n, n) - A.cast<Complex>();
     const CVector s2 = shifted.partialPivLu().solve(b_qq);
-    return {pv.dot(d.C(q, q, qb)), pv.dot(d.B(q, s1)), pv.dot(d.B(qb, s2))};
+    return {pv.dot(d.C(q, q, qb)), pv.dot(d.B(q, s1)), pv.dot(d.B(qb, s2)), A.norm()};
 }
 double combine(const LyapunovTerms& t, double omega) { return (t.c - 2.0 * t.b1 + t.b2).real() / (2.0 * omega); }
 
@@ -118,8 +119,7 @@ LyapunovEstimate first_lyapunov_coefficient_checked(const Problem& p, const Vect
     e.value = combine(t, omega);
     e.at_double_steps = combine(lyapunov_terms(p, u, lambda, omega, 2.0), omega);
     e.terms = (std::abs(t.c) + 2.0 * std::abs(t.b1) + std::abs(t.b2)) / (2.0 * std::abs(omega));
-    const double jacobian_size = Derivatives(p, u, lambda).jac(u).norm();
-    e.rounding = 1e3 * std::numeric_limits<double>::epsilon() * jacobian_size / (kStepC * kStepC) / (2.0 * std::abs(omega));
+    e.rounding = 1e3 * std::numeric_limits<double>::epsilon() * t.jacobian_norm / (kStepC * kStepC) / (2.0 * std::abs(omega));
     return e;
 }
 
