@@ -227,6 +227,14 @@ void print_summary(const char* clock, double ref_ns, double fast_ns, double jac_
 }  // namespace
 
 int main(int argc, char** argv) {
+    // Repetitions of the benchmarks interleaved in random order, so that a slow spell of this
+    // shared machine falls on all of them alike rather than on whichever ran then (the ratios are
+    // what the summary judges). A flag given on the command line comes later and wins.
+    std::vector<char*> args(argv, argv + argc);
+    char interleave[] = "--benchmark_enable_random_interleaving=true";
+    args.insert(args.begin() + 1, interleave);
+    argc = static_cast<int>(args.size());
+    argv = args.data();
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
     CapturingReporter reporter;
