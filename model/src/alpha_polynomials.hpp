@@ -8,7 +8,7 @@
 // Why: the fast RHS was bound by those chains (about half its time), one scalar multiply and add
 // after another. The batch runs the very same Horner steps on the same doubles (a lane of lower
 // degree than its block starts with zeros, and 0 * x + c = c exactly), so every value is
-// bit-identical to the family's own evaluation; crosscheck_generated.cpp asserts that. The same
+// bit-identical to the family's own evaluation; crosscheck_families.cpp asserts that. The same
 // holds for the slopes, which the Jacobian path reads.
 //
 // Why eight lanes: the lanes are sorted by degree, so blocks of eight run 36 Horner steps where
