@@ -322,11 +322,10 @@ void Continuer::add_hopf(const Eval& A, const Eval& B, double h) {
     SpecialPoint sp = make_special(PointType::HB, e, A, B);
     sp.frequency = frequency;
     const LyapunovEstimate l1 = first_lyapunov_coefficient_checked(p_, u_of(e.x), lambda_of(e.x), sp.frequency);
-    sp.lyapunov1 = l1.value;
+    // Where not defined, not a number to compare or to classify by: it measures the difference
+    // step (NaN, and null in the JSON outputs), and the note says what the differences gave.
+    sp.lyapunov1 = l1.value_if_defined();
     if (!l1.defined()) {
-        // Not a number to compare or to classify by: it measures the difference step (NaN, and
-        // null in the JSON outputs), and the note says what the differences gave.
-        sp.lyapunov1 = std::numeric_limits<double>::quiet_NaN();
         std::ostringstream note;
         note << "first Lyapunov coefficient not defined: the Jacobian is not smooth here (the differences give "
              << l1.value << " at their steps, " << l1.at_double_steps << " at twice the steps)";

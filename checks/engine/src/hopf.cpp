@@ -113,6 +113,10 @@ bool LyapunovEstimate::defined() const {
     return std::isfinite(value) && std::abs(value - at_double_steps) <= 1e-3 * terms + rounding;
 }
 
+double LyapunovEstimate::value_if_defined() const {
+    return defined() ? value : std::numeric_limits<double>::quiet_NaN();
+}
+
 LyapunovEstimate first_lyapunov_coefficient_checked(const Problem& p, const Vector& u, double lambda, double omega) {
     const LyapunovTerms t = lyapunov_terms(p, u, lambda, omega, 1.0);
     LyapunovEstimate e;

@@ -218,7 +218,7 @@ private:
                 const FirstParameterSlice slice(p_, x[ib()]);
                 // NaN where not defined (a kink within the difference steps): no GH is looked for there.
                 const LyapunovEstimate l1 = first_lyapunov_coefficient_checked(slice, u_of(x), x[ia()], std::sqrt(kappa));
-                e.l1 = l1.defined() ? l1.value : kNaN;
+                e.l1 = l1.value_if_defined();
             }
             for (int i = 0; i < n_; ++i) {
                 const auto& l = e.stab.eigenvalues[i];

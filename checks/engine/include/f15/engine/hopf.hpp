@@ -27,6 +27,7 @@ struct LyapunovEstimate {
     // (at a GH point of a system without quadratic terms). Smooth points agree to about 1e-8 of
     // the terms; at a kink the value halves when the steps double.
     bool defined() const;
+    double value_if_defined() const;  // value, or NaN where not defined
 };
 LyapunovEstimate first_lyapunov_coefficient_checked(const Problem& p, const Vector& u, double lambda, double omega);
 
