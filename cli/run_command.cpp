@@ -64,6 +64,7 @@ int run_run(const std::string& run_file, const std::string& out_dir, std::ostrea
             << specials << " special points in " << result.wall_seconds << " s -> " << out_dir << "\n";
         for (const auto& b : result.branches) {
             if (b.branch.failed) err << "f15check run: warning: branch '" << b.origin << "' stopped: " << b.branch.stop_reason << "\n";
+            for (const auto& w : b.branch.warnings) err << "f15check run: warning: branch '" << b.origin << "': " << w << "\n";
         }
     } catch (const std::exception& e) {
         err << "f15check run: " << e.what() << "\n";

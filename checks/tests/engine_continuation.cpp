@@ -251,3 +251,65 @@ TEST_CASE("two unstable real eigenvalues meeting and turning complex are not a H
     CHECK(of_type(b, PointType::HB).empty());
     CHECK(of_type(b, PointType::NS_fit).empty());  // the unstable count stays 2: nothing changes
 }
+
+TEST_CASE("a Hopf point beside a stable pair of nearly the same frequency is located on the crossing pair",
+          "[engine][hopf]") {
+    // Two pairs: (l - 0.2) +- i (3 + 0.5 l), crossing at l = 0.2 with frequency 3.1, and a stable
+    // one -0.58 +- 3.101i. One step from l = -0.6 to 1.0: the mean of the crossing pair's
+    // frequencies at the step's ends (3.3) lies nearer the stable pair's than the crossing pair's
+    // own at most of the step, so following "the pair nearest the mean frequency" locates a jump
+    // from one pair to the other (near l = 0.202, real part 0.004) instead of the Hopf point,
+    // which is what reported the F-15's spin_thrust_right and spin_yaw_vector_8p3 Hopf points as
+    // NS-fit. Cubic terms make the Hopf point nondegenerate: l1 = -2/w = -0.6452 (Kuznetsov's
+    // <q, q> = 1 scaling, as in the normal-form test).
+    const auto p = checks::make_problem(4, [](const Vector& u, double l, Vector& f, engine::Matrix& fu, Vector& fl) {
+        const double x = u[0], y = u[1], z = u[2], w = u[3], r2 = x * x + y * y;
+        const double mu = l - 0.2, om = 3.0 + 0.5 * l, s = -0.58, om2 = 3.101;
+        f.resize(4);
+        f << mu * x - om * y - x * r2, om * x + mu * y - y * r2, s * z - om2 * w, om2 * z + s * w;
+        fu = engine::Matrix::Zero(4, 4);
+        fu(0, 0) = mu - (r2 + 2 * x * x), fu(0, 1) = -om - 2 * x * y;
+        fu(1, 0) = om - 2 * x * y, fu(1, 1) = mu - (r2 + 2 * y * y);
+        fu(2, 2) = s, fu(2, 3) = -om2, fu(3, 2) = om2, fu(3, 3) = s;
+        fl.resize(4);
+        fl << x - 0.5 * y, 0.5 * x + y, 0, 0;
+    });
+    engine::ContinuationSettings s;
+    s.lambda_min = -1.0;
+    s.lambda_max = 2.0;
+    s.ds = 1.6;
+    s.ds_max = 2.0;
+    s.max_points = 2;  // the start and one step: the whole crossing inside it
+    const auto b = engine::continue_branch(p, Vector::Zero(4), -0.6, s);
+    REQUIRE(b.points.size() == 2);
+    CHECK(b.points.back().lambda == Approx(1.0).margin(1e-12));
+    const auto hbs = of_type(b, PointType::HB);
+    REQUIRE(hbs.size() == 1);
+    CHECK(std::abs(hbs[0].lambda - 0.2) <= 1e-10);
+    CHECK(hbs[0].frequency == Approx(3.1).epsilon(1e-9));
+    CHECK(hbs[0].lyapunov1 == Approx(-2.0 / 3.1).epsilon(1e-6));
+    CHECK(of_type(b, PointType::NS_fit).empty());
+    CHECK(b.warnings.empty());
+}
+
+TEST_CASE("Rossler's zero-Hopf point: LP and HB reported, l1 not defined", "[engine][hopf]") {
+    const checks::Rossler r;
+    const auto p = r.problem();
+    engine::ContinuationSettings s;
+    s.lambda_min = 0.0;
+    s.lambda_max = 1.0;
+    s.direction = -1;
+    s.ds = 0.02;
+    s.ds_max = 0.05;
+    const auto b = engine::continue_branch(p, r.lower_equilibrium(1.0), 1.0, s);
+    const auto lps = of_type(b, PointType::LP);
+    const auto hbs = of_type(b, PointType::HB);
+    REQUIRE(lps.size() == 1);
+    REQUIRE(hbs.size() == 1);
+    CHECK(lps[0].lambda == Approx(r.c_fold()).margin(kLocate));
+    CHECK(hbs[0].lambda == Approx(r.c_fold()).margin(kLocate));
+    CHECK(hbs[0].frequency == Approx(1.4).epsilon(1e-6));
+    CHECK(std::isnan(hbs[0].lyapunov1));
+    CHECK(hbs[0].note.find("zero-Hopf, the Jacobian is singular") != std::string::npos);
+    CHECK(b.warnings.empty());
+}

@@ -11,6 +11,7 @@
 #include <limits>
 
 #include "f15/engine/condensed_solver.hpp"
+#include "f15/engine/continuation.hpp"
 #include "f15/engine/hopf.hpp"
 #include "f15/engine/periodic_continuation.hpp"
 
@@ -207,4 +208,41 @@ TEST_CASE("the condensed collocation solver agrees with a dense LU of the whole 
     std::cout << "condensed vs dense solve: relative difference " << err << ", condition number " << cond << "\n";
     CHECK(err <= 100.0 * cond * std::numeric_limits<double>::epsilon());
     CHECK((dense * x - rhs).norm() <= 1e-10 * rhs.norm() * cond);
+}
+
+TEST_CASE("cycles are not started at a zero-Hopf point, and the message says why", "[engine][periodic][hopf]") {
+    // Rossler's fold at c = 0.4 with eigenvalues 0, +-1.4i (engine_problems.hpp). The start used to
+    // solve equilibria at c +- 1e-5 for d Re mu / d c, one side of which has none: "Newton did not
+    // converge to an equilibrium", which named neither the Hopf point nor the reason.
+    const checks::Rossler r;
+    const auto p = r.problem();
+    engine::HopfStart h;
+    h.lambda = r.c_fold();
+    h.u = r.lower_equilibrium(h.lambda);
+    h.omega = 1.4;
+    h.lyapunov1 = std::numeric_limits<double>::quiet_NaN();
+    CycleSettings s;
+    s.lambda_min = 0.0;
+    s.lambda_max = 1.0;
+    try {
+        engine::continue_cycles_from_hopf(p, h, s);
+        FAIL("the start at a zero-Hopf point did not throw");
+    } catch (const engine::ConvergenceError& e) {
+        const std::string what = e.what();
+        INFO(what);
+        CHECK(what.find("zero-Hopf") != std::string::npos);
+        CHECK(what.find("lambda = 0.4") != std::string::npos);
+    }
+}
+
+TEST_CASE("the cycle start's transversality comes from the eigenvalue's derivative along the branch",
+          "[engine][periodic][hopf]") {
+    // The Hopf normal form with Re mu = l: d Re mu / d l = 1 exactly.
+    const auto p = hopf_problem(-1.0);
+    CycleSettings s;
+    s.lambda_min = -1.0;
+    s.lambda_max = 1.0;
+    s.max_points = 3;
+    const auto fam = engine::continue_cycles_from_hopf(p, hopf_at_origin(p, 2, 0.0, 1.0), s);
+    CHECK(fam.dRe_dlambda == Approx(1.0).epsilon(1e-8));
 }

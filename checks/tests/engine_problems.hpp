@@ -108,4 +108,33 @@ inline auto lure_problem(double beta = 1.0) {
     });
 }
 
+// Rossler's system x' = -y - z, y' = x + a y, z' = b + z (x - c), continued in c. Its equilibria
+// solve x^2 - c x + a b = 0 (y = -x/a, z = x/a) and meet in a fold at c = 2 sqrt(ab); with
+// a = b = 0.2 that is c = 0.4 at x = 0.2, where the Jacobian [[0, -1, -1], [1, a, 0], [z, 0, x - c]]
+// has trace 0, determinant 0 and sum of principal minors 1.96: eigenvalues 0 and +-1.4i, a
+// zero-Hopf point (a fold and a Hopf point together).
+struct Rossler {
+    double a = 0.2, b = 0.2;
+    double c_fold() const { return 2.0 * std::sqrt(a * b); }
+    // The equilibrium on the branch x = (c - sqrt(c^2 - 4ab)) / 2.
+    Vector lower_equilibrium(double c) const {
+        const double x = 0.5 * (c - std::sqrt(c * c - 4 * a * b));
+        Vector u(3);
+        u << x, -x / a, x / a;
+        return u;
+    }
+    auto problem() const {
+        const double a_ = a, b_ = b;
+        return make_problem(3, [a_, b_](const Vector& u, double c, Vector& f, Matrix& fu, Vector& fl) {
+            const double x = u[0], y = u[1], z = u[2];
+            f.resize(3);
+            f << -y - z, x + a_ * y, b_ + z * (x - c);
+            fu.resize(3, 3);
+            fu << 0, -1, -1, 1, a_, 0, z, 0, x - c;
+            fl.resize(3);
+            fl << 0, 0, -z;
+        });
+    }
+};
+
 }  // namespace f15::checks

@@ -151,7 +151,7 @@ private:
         return sp;
     }
 
-    void add_hopf(const Eval& A, const Eval& B, double h);
+    bool add_hopf(const Eval& A, const Eval& B, double h);  // true where an HB was added
     void add_branch_point(const Eval& A, const Eval& B, double h);
     void scan(const Eval& A, const Eval& B, double h, int depth);
     void record_end(const Eval& e, const std::string& why, bool failed) {
@@ -174,19 +174,23 @@ private:
     }
 };
 
-// Sign-change tests between two points. Hopf: the number of unstable eigenvalues that belong to
-// complex pairs changes. A real pair +-a (a neutral saddle) never counts, and a complex pair with
-// a small imaginary part still does; when a pair also turns real inside the step, or two pairs
-// cross in it, the step is bisected until the two things happen in different sub-steps.
+// Sign-change tests between two points. Hopf: the Hopf test function (stability.hpp: the sign of
+// the bialternate product's determinant) changes sign, or the number of unstable eigenvalues in
+// complex pairs changes (two pairs crossing in one step leave the sign as it was; two unstable
+// real eigenvalues turning complex change the count with nothing crossing). Where more than one
+// thing may happen within the step, it is bisected until they happen in different sub-steps.
 void Continuer::scan(const Eval& A, const Eval& B, double h, int depth) {
     const bool lp = (A.t[n_] > 0) != (B.t[n_] > 0);
     const bool bp = (A.det > 0) != (B.det > 0);
-    const bool hb = A.stab.unstable_complex != B.stab.unstable_complex;
+    const bool hopf_sign = (A.stab.hopf_test > 0) != (B.stab.hopf_test > 0);
+    const bool hopf_count = A.stab.unstable_complex != B.stab.unstable_complex;
+    const bool hb = hopf_sign || hopf_count;
     // More than one pair crossing within the step: each must be located on its own.
-    const bool several_hopf = std::abs(A.stab.unstable_complex - B.stab.unstable_complex) > 2;
+    const bool several_hopf = std::abs(A.stab.unstable_complex - B.stab.unstable_complex) > 2 || (hopf_count && !hopf_sign);
     const bool collision = A.stab.complex_count != B.stab.complex_count;
     const bool piece = A.piece != B.piece;
-    if (!lp && !bp && !hb && !piece) return;
+    const bool stability_changes = A.stab.unstable_beyond_noise() != B.stab.unstable_beyond_noise();
+    if (!lp && !bp && !hb && !piece && !stability_changes) return;
 
     // Every breakpoint crossed is isolated (even when stability is the same on both ends of the
     // step: it may change inside a sliver between two nearby breakpoints, as at 45 deg).
@@ -201,9 +205,10 @@ void Continuer::scan(const Eval& A, const Eval& B, double h, int depth) {
             if (ec->piece == A.piece) { a = c; ea = *ec; } else { b = c; eb = *ec; }
         }
         if (ea.piece == A.piece && eb.piece != A.piece) {
-            const bool jump = ea.stab.unstable != eb.stab.unstable;
-            if (jump) {
+            if (ea.stab.unstable_beyond_noise() != eb.stab.unstable_beyond_noise()) {
                 SpecialPoint sp = make_special(PointType::NS_fit, eb, ea, eb);
+                sp.eigenvalues_before = ea.stab.eigenvalues;
+                sp.eigenvalues_after = eb.stab.eigenvalues;
                 sp.note = "stability changes across " + p_.describe_breakpoint(ea.piece, eb.piece) +
                           " (the Jacobian jumps there)";
                 branch_.special.push_back(sp);
@@ -230,7 +235,18 @@ void Continuer::scan(const Eval& A, const Eval& B, double h, int depth) {
         // AUTO labels it BP only, and so does this.
         if (!near_branch_point(e.x)) branch_.special.push_back(make_special(PointType::LP, e, A, B));
     }
-    if (hb) add_hopf(A, B, h);
+    bool hopf_found = false;
+    if (hopf_sign) hopf_found = add_hopf(A, B, h);
+    // Within a smooth piece stability changes only where an eigenvalue crosses the imaginary
+    // axis: a real one at an LP or BP, a pair at an HB. Anything else is a defect of the tests.
+    if (stability_changes && !lp && !bp && !hopf_found && !piece) {
+        std::ostringstream os;
+        os.precision(10);
+        os << "stability changes from " << A.stab.unstable_beyond_noise() << " to " << B.stab.unstable_beyond_noise()
+           << " unstable eigenvalues between lambda = " << lambda_of(A.x) << " and " << lambda_of(B.x)
+           << " with no eigenvalue crossing the imaginary axis located and no breakpoint between";
+        branch_.warnings.push_back(os.str());
+    }
 }
 
 void Continuer::add_branch_point(const Eval& A, const Eval& B, double h) {
@@ -270,68 +286,35 @@ void Continuer::add_branch_point(const Eval& A, const Eval& B, double h) {
     branch_.special.push_back(sp);
 }
 
-void Continuer::add_hopf(const Eval& A, const Eval& B, double h) {
-    // The crossing pair: the (Im > 0) eigenvalues at A and B of opposite real sign nearest in the
-    // complex plane; it is then followed by its frequency while locating.
-    double best = std::numeric_limits<double>::infinity(), omega = 0.0;
-    for (const auto& a : A.stab.eigenvalues) {
-        if (a.imag() <= 0) continue;
-        for (const auto& b : B.stab.eigenvalues) {
-            if (b.imag() <= 0 || (a.real() > 0) == (b.real() > 0)) continue;
-            const double d = std::abs(a - b);
-            if (d < best) { best = d; omega = 0.5 * (a.imag() + b.imag()); }
-        }
-    }
-    if (!std::isfinite(best)) return;  // the change came from a pair turning real: no Hopf
-    auto psi = [omega](const Eval& q) {
-        double re = 0.0, dist = std::numeric_limits<double>::infinity();
-        for (const auto& l : q.stab.eigenvalues) {
-            if (l.imag() > 0 && std::abs(l.imag() - omega) < dist) { dist = std::abs(l.imag() - omega); re = l.real(); }
-        }
-        return re;
-    };
-    const Eval e = locate(A, B, h, psi);
-    // A Hopf point has a pair on the imaginary axis. Where the count of unstable complex
-    // eigenvalues changed because two unstable real eigenvalues met and turned complex (a step
-    // too short to bisect further), none is there: that is not a Hopf point and is not reported.
-    // The located genuine ones have |Re| below 1e-13 |Im|; 1e-6 leaves the locate tolerance room.
-    double dist = std::numeric_limits<double>::infinity(), frequency = 0.0, real_part = 0.0;
-    for (const auto& l : e.stab.eigenvalues) {
-        if (l.imag() > 0 && std::abs(l.imag() - omega) < dist) {
-            dist = std::abs(l.imag() - omega);
-            frequency = l.imag();
-            real_part = l.real();
-        }
-    }
+bool Continuer::add_hopf(const Eval& A, const Eval& B, double h) {
+    // The Hopf test is continuous within a smooth piece, so its zero is located with no pairing
+    // of eigenvalues across the step; the pair is identified afterwards, at the located point:
+    // the smallest sum l_i + l_j there is 2 Re l of a pair on the imaginary axis (a Hopf point),
+    // or l + (-l) of two real eigenvalues (a neutral saddle, which is no bifurcation).
+    const Eval e = locate(A, B, h, [](const Eval& q) { return q.stab.hopf_test; });
+    const SmallestSum sum = smallest_eigenvalue_sum(e.stab.eigenvalues);
+    if (sum.i < 0 || !sum.complex_pair) return false;
+    const std::complex<double> l = e.stab.eigenvalues[sum.i];
+    const double frequency = std::abs(l.imag()), real_part = l.real();
+    // Located Hopf points have |Re| below 1e-13 |Im|; 1e-6 leaves the locate tolerance room.
     if (!(std::abs(real_part) <= 1e-6 * frequency)) {
-        // Not a Hopf point. If the number of unstable eigenvalues changes across the step all the
-        // same, it changes without an eigenvalue passing through the imaginary axis: where the
-        // Jacobian jumps (the |beta| kinks). That is marked, as at a curve fit's breakpoint; else
-        // (two unstable real eigenvalues meeting and turning complex) nothing happened.
-        if (A.stab.unstable != B.stab.unstable) {
-            SpecialPoint sp = make_special(PointType::NS_fit, e, A, B);
-            std::ostringstream note;
-            note << "stability changes with no eigenvalue on the imaginary axis (the Jacobian is not smooth "
-                 << "here): the nearest complex pair (frequency " << frequency << ") has real part "
-                 << real_part;
-            sp.note = note.str();
-            branch_.special.push_back(sp);
-        }
-        return;
+        std::ostringstream os;
+        os.precision(10);
+        os << "the Hopf test changes sign between lambda = " << lambda_of(A.x) << " and " << lambda_of(B.x)
+           << " but the located point (lambda = " << lambda_of(e.x) << ") has no pair on the imaginary axis"
+           << " (the nearest pair: " << real_part << " +- " << frequency << "i)";
+        branch_.warnings.push_back(os.str());
+        return false;
     }
     SpecialPoint sp = make_special(PointType::HB, e, A, B);
     sp.frequency = frequency;
     const LyapunovEstimate l1 = first_lyapunov_coefficient_checked(p_, u_of(e.x), lambda_of(e.x), sp.frequency);
-    // Where not defined, not a number to compare or to classify by: it measures the difference
-    // step (NaN, and null in the JSON outputs), and the note says what the differences gave.
+    // Where not defined, not a number to compare or to classify by (NaN, and null in the JSON
+    // outputs); the note says why: a kink of the Jacobian, or a zero eigenvalue beside the pair.
     sp.lyapunov1 = l1.value_if_defined();
-    if (!l1.defined()) {
-        std::ostringstream note;
-        note << "first Lyapunov coefficient not defined: the Jacobian is not smooth here (the differences give "
-             << l1.value << " at their steps, " << l1.at_double_steps << " at twice the steps)";
-        sp.note = note.str();
-    }
+    if (!l1.defined()) sp.note = l1.why_undefined();
     branch_.special.push_back(sp);
+    return true;
 }
 
 Branch Continuer::run(const Vector& u0, double lambda0, const Vector* initial_tangent) {

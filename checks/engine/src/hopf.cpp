@@ -5,6 +5,7 @@
 #include <cmath>
 #include <complex>
 #include <limits>
+#include <sstream>
 
 namespace f15::engine {
 namespace {
@@ -83,6 +84,7 @@ CVector eigenvector_near(const Matrix& M, Complex target) {
 struct LyapunovTerms {
     Complex c, b1, b2;  // <p, C(q,q,conj q)>, <p, B(q, A^-1 B(q, conj q))>, <p, B(conj q, (2iw - A)^-1 B(q,q))>
     double jacobian_norm;  // |A| (Frobenius)
+    double conditioning;   // smallest |eigenvalue| of A but the pair +-iw, over w
 };
 LyapunovTerms lyapunov_terms(const Problem& p, const Vector& u, double lambda, double omega, double step_scale) {
     const Derivatives d(p, u, lambda, step_scale);
@@ -99,18 +101,47 @@ LyapunovTerms lyapunov_terms(const Problem& p, const Vector& u, double lambda, d
     const CVector s1 = A.cast<Complex>().partialPivLu().solve(b_qqb);
     const CMatrix shifted = (Complex(2.0) * iw) * CMatrix::Identity(n, n) - A.cast<Complex>();
     const CVector s2 = shifted.partialPivLu().solve(b_qq);
-    return {pv.dot(d.C(q, q, qb)), pv.dot(d.B(q, s1)), pv.dot(d.B(qb, s2)), A.norm()};
+    return {pv.dot(d.C(q, q, qb)), pv.dot(d.B(q, s1)), pv.dot(d.B(qb, s2)), A.norm(), zero_hopf_ratio(A, omega)};
 }
 double combine(const LyapunovTerms& t, double omega) { return (t.c - 2.0 * t.b1 + t.b2).real() / (2.0 * omega); }
 
 }  // namespace
 
+double zero_hopf_ratio(const Matrix& A, double omega) {
+    // The pair is the eigenvalue nearest iw and its conjugate; the others' smallest modulus.
+    const Eigen::VectorXcd ev = Eigen::EigenSolver<Matrix>(A, false).eigenvalues();
+    const Complex iw(0.0, omega);
+    const int n = static_cast<int>(ev.size());
+    int at = 0;
+    for (int i = 1; i < n; ++i)
+        if (std::abs(ev[i] - iw) < std::abs(ev[at] - iw)) at = i;
+    double smallest = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < n; ++i)
+        if (i != at && ev[i] != std::conj(ev[at])) smallest = std::min(smallest, std::abs(ev[i]));
+    return smallest / std::abs(omega);
+}
+
 double first_lyapunov_coefficient(const Problem& p, const Vector& u, double lambda, double omega) {
     return combine(lyapunov_terms(p, u, lambda, omega, 1.0), omega);
 }
 
+bool LyapunovEstimate::zero_hopf() const { return !(conditioning >= kZeroHopfConditioning); }
+
 bool LyapunovEstimate::defined() const {
-    return std::isfinite(value) && std::abs(value - at_double_steps) <= 1e-3 * terms + rounding;
+    return !zero_hopf() && std::isfinite(value) && std::abs(value - at_double_steps) <= 1e-3 * terms + rounding;
+}
+
+std::string LyapunovEstimate::why_undefined() const {
+    std::ostringstream os;
+    if (zero_hopf()) {
+        os << "first Lyapunov coefficient not defined: zero-Hopf, the Jacobian is singular (an eigenvalue of "
+           << conditioning << " times the frequency beside the pair, below " << kZeroHopfConditioning
+           << ": a fold at the same point)";
+    } else {
+        os << "first Lyapunov coefficient not defined: the Jacobian is not smooth here (the differences give " << value
+           << " at their steps, " << at_double_steps << " at twice the steps)";
+    }
+    return os.str();
 }
 
 double LyapunovEstimate::value_if_defined() const {
@@ -121,6 +152,7 @@ LyapunovEstimate first_lyapunov_coefficient_checked(const Problem& p, const Vect
     const LyapunovTerms t = lyapunov_terms(p, u, lambda, omega, 1.0);
     LyapunovEstimate e;
     e.value = combine(t, omega);
+    e.conditioning = t.conditioning;
     e.at_double_steps = combine(lyapunov_terms(p, u, lambda, omega, 2.0), omega);
     e.terms = (std::abs(t.c) + 2.0 * std::abs(t.b1) + std::abs(t.b2)) / (2.0 * std::abs(omega));
     e.rounding = 1e3 * std::numeric_limits<double>::epsilon() * t.jacobian_norm / (kStepC * kStepC) / (2.0 * std::abs(omega));

@@ -10,6 +10,7 @@
 
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
 #include <cmath>
 #include <memory>
 #include <numbers>
@@ -18,6 +19,7 @@
 
 #include "f15/engine/condensed_solver.hpp"
 #include "f15/engine/continuation.hpp"
+#include "f15/engine/hopf.hpp"
 #include "illinois.hpp"
 
 namespace f15::engine {
@@ -388,6 +390,50 @@ private:
     }
 };
 
+// Transversality d Re(mu)/d lambda at a Hopf point, from the eigenvalue's derivative along the
+// equilibrium branch: with the branch's unit tangent (du, dl) (the null vector of [fu fl]), the
+// right and left eigenvectors q, p of the pair, d mu/ds = p^H (dA/ds) q / (p^H q), and dA/ds a
+// central difference of the Jacobian along the tangent. No equilibrium is solved (such solves at
+// lambda +- d fail beside a fold). Beside a fold dl -> 0 and the value grows without bound: a
+// zero-Hopf point, where the start is refused with its reason.
+double transversality(const Problem& p, const HopfStart& hb, const Matrix& A, const Eigen::VectorXcd& q) {
+    const int n = p.dimension();
+    Vector f, fl;
+    Matrix fu;
+    p.jacobians(hb.u, hb.lambda, f, fu, fl);
+    Matrix J(n, n + 1);
+    J << fu, fl;
+    const Vector tangent = Eigen::JacobiSVD<Matrix>(J, Eigen::ComputeFullV).matrixV().col(n);
+    const double h = 1e-6 * (1.0 + hb.u.norm() + std::abs(hb.lambda));
+    auto jac_at = [&](double s) {
+        Vector ff, ffl;
+        Matrix m;
+        p.jacobians(hb.u + s * tangent.head(n), hb.lambda + s * tangent[n], ff, m, ffl);
+        return m;
+    };
+    const Eigen::MatrixXcd dA = ((jac_at(h) - jac_at(-h)) / (2.0 * h)).cast<std::complex<double>>();
+    Eigen::EigenSolver<Matrix> left(A.transpose());
+    const std::complex<double> iw(0.0, hb.omega);
+    int best = 0;
+    for (int i = 1; i < n; ++i)
+        if (std::abs(left.eigenvalues()[i] + iw) < std::abs(left.eigenvalues()[best] + iw)) best = i;
+    // p^H A = mu p^H  <=>  A^T p = conj(mu) p (A real): p is A^T's eigenvector for -iw.
+    const Eigen::VectorXcd pl = left.eigenvectors().col(best);
+    const std::complex<double> dmu_ds = pl.dot(dA * q) / pl.dot(q);
+    const double dl_ds = tangent[n];
+    const double ratio = zero_hopf_ratio(A, hb.omega);
+    if (ratio < kZeroHopfConditioning || std::abs(dl_ds) <= 1e-12) {
+        std::ostringstream os;
+        os.precision(10);
+        os << "cycles are not started at the Hopf point at lambda = " << hb.lambda << " (frequency " << hb.omega
+           << "): it is a zero-Hopf point, a fold of the equilibria at the same point (an eigenvalue of "
+           << ratio << " times the frequency beside the pair, d lambda/ds = " << dl_ds
+           << "), where no single family of cycles is born";
+        throw ConvergenceError(os.str());
+    }
+    return dmu_ds.real() / dl_ds;
+}
+
 CycleFamily CycleContinuer::run(const HopfStart& hb) {
     const double two_pi = 2.0 * std::numbers::pi;
     if (!(hb.omega > 0.0)) throw ConvergenceError("the Hopf point has no positive frequency");
@@ -401,21 +447,7 @@ CycleFamily CycleContinuer::run(const HopfStart& hb) {
     for (int i = 1; i < n_; ++i)
         if (std::abs(es.eigenvalues()[i] - iw) < std::abs(es.eigenvalues()[best] - iw)) best = i;
     const Eigen::VectorXcd q = es.eigenvectors().col(best).normalized();
-    // Transversality d Re(mu)/d lambda by central differences along the equilibrium branch.
-    const double dl = 1e-5 * (1.0 + std::abs(hb.lambda));
-    auto re_near = [&](double lam) {
-        const Vector u = solve_equilibrium(p_, hb.u, lam);
-        Vector ff, ffl;
-        Matrix fu;
-        p_.jacobians(u, lam, ff, fu, ffl);
-        const Eigen::VectorXcd ev = Eigen::EigenSolver<Matrix>(fu, false).eigenvalues();
-        int b = 0;
-        for (int i = 1; i < ev.size(); ++i)
-            if (std::abs(ev[i] - iw) < std::abs(ev[b] - iw)) b = i;
-        return ev[b].real();
-    };
-    family_.dRe_dlambda = (re_near(hb.lambda + dl) - re_near(hb.lambda - dl)) / (2.0 * dl);
-
+    family_.dRe_dlambda = transversality(p_, hb, A, q);
     // The first orbit: u* + ds v(t), v = sqrt(2) Re(q e^{2 pi i t}) of unit integral norm, at the
     // parameter shift the normal form predicts: with u - u* = 2 Re(z q), |z|^2 = -dRe dl / (w l1).
     Profile v = constant_profile(Vector::Zero(n_), N_, m_);

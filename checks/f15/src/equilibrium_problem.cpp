@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 #include <vector>
 
 #include "f15/model/domain.hpp"
@@ -14,9 +15,11 @@ constexpr double kDegrad = 57.29577951;  // the listing's
 
 struct Boundary {
     const char* what;
-    int state;     // which state it is a boundary of (alpha or beta, in degrees)
+    int state;     // which state it is a boundary of (alpha or beta, in degrees), or -1: a parameter
     double value_deg;
+    int param = -1;  // with state -1: which parameter (a kink only where that one is swept)
 };
+constexpr int kRudder = 1, kAileron = 2;  // model::kParamNames
 
 // Every place where the model's right-hand side is not smooth in the states: the piece
 // boundaries of the generated families, plus the hand-written constructs (spec section 7).
@@ -36,6 +39,12 @@ const std::vector<Boundary>& boundaries() {
         b.push_back({"CNRB", 0, 0.69813 * kDegrad});
         b.push_back({"CNRB", 1, -0.174532 * kDegrad});
         b.push_back({"CNRB", 1, 0.34906 * kDegrad});
+        // The magnitudes the fits take (spec section 3): kinks of the Jacobian at zero. The
+        // symmetric branch lies exactly on beta = 0, on one side of its kink throughout.
+        b.push_back({"|beta| in CFY1, CML1, CMN1", 1, 0.0});
+        b.push_back({"|rudder| in CYDRD, CLDRD, CNDRD", -1, 0.0, kRudder});
+        b.push_back({"|aileron| in CNDAD", -1, 0.0, kAileron});
+        if (b.size() > 64) throw std::logic_error("smooth_piece: more than 64 breakpoints");
         return b;
     }();
     return all;
@@ -74,11 +83,13 @@ std::optional<std::string> EquilibriumProblem::outside_domain(const engine::Vect
     return std::nullopt;
 }
 
-std::uint64_t EquilibriumProblem::smooth_piece(const engine::Vector& u, double) const {
+std::uint64_t EquilibriumProblem::smooth_piece(const engine::Vector& u, double lambda) const {
     std::uint64_t bits = 0;
     const auto& b = boundaries();
     for (std::size_t i = 0; i < b.size() && i < 64; ++i) {
-        if (u[b[i].state] >= b[i].value_deg) bits |= (std::uint64_t{1} << i);
+        const bool parameter = b[i].state < 0;
+        if (parameter && b[i].param != swept_) continue;  // a held parameter crosses nothing
+        if ((parameter ? lambda : u[b[i].state]) >= b[i].value_deg) bits |= (std::uint64_t{1} << i);
     }
     return bits;
 }
@@ -90,8 +101,10 @@ std::string EquilibriumProblem::describe_breakpoint(std::uint64_t a, std::uint64
     bool first = true;
     for (std::size_t i = 0; i < all.size() && i < 64; ++i) {
         if (((a ^ b) >> i) & 1u) {
-            os << (first ? "" : ", ") << (all[i].state == 0 ? "alpha" : "beta") << " = " << all[i].value_deg
-               << " deg (" << all[i].what << ")";
+            const std::string_view name = all[i].state == 0   ? "alpha"
+                                          : all[i].state == 1 ? "beta"
+                                                              : model::kParamNames[all[i].param];
+            os << (first ? "" : ", ") << name << " = " << all[i].value_deg << " deg (" << all[i].what << ")";
             first = false;
         }
     }

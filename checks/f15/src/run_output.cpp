@@ -33,7 +33,7 @@ json branch_json(const RunResult& r) {
                               {"stable", pt.stability.unstable == 0}});
         }
         branches.push_back({{"id", b}, {"origin", cb.origin}, {"stop_reason", cb.branch.stop_reason},
-                            {"failed", cb.branch.failed}, {"points", points}});
+                            {"failed", cb.branch.failed}, {"warnings", cb.branch.warnings}, {"points", points}});
     }
     return {{"schema", "f15check-branch/1"},
             {"run", r.spec.name},
@@ -61,6 +61,10 @@ json special_points_json(const RunResult& r) {
                 j["lyapunov1"] = std::isfinite(sp.lyapunov1) ? json(sp.lyapunov1) : json(nullptr);
             }
             if (sp.type == engine::PointType::BP) j["switch_direction"] = vector_json(sp.switch_direction);
+            if (sp.type == engine::PointType::NS_fit) {
+                j["eigenvalues_before"] = complex_list_json(sp.eigenvalues_before);
+                j["eigenvalues_after"] = complex_list_json(sp.eigenvalues_after);
+            }
             out.push_back(j);
         }
     }

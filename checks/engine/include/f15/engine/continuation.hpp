@@ -47,6 +47,8 @@ struct SpecialPoint {
     double lyapunov1 = 0.0;      // HB: first Lyapunov coefficient (< 0 supercritical); NaN where not defined
     int unstable_before = 0, unstable_after = 0;
     Vector switch_direction;     // BP: direction of the other branch (empty otherwise)
+    // NS-fit: the eigenvalues on either side of the breakpoint (empty otherwise).
+    Eigenvalues eigenvalues_before, eigenvalues_after;
     std::string note;            // e.g. why the run ended (EP), which breakpoint (NS-fit)
 };
 
@@ -55,6 +57,10 @@ struct Branch {
     std::vector<SpecialPoint> special;
     std::string stop_reason;
     bool failed = false;  // stopped by a failure (corrector, step size), not by a bound or budget
+    // Defects: what the special-point tests could not explain (a change of stability with no
+    // eigenvalue crossing and no breakpoint; a sign change of the Hopf test with nothing on the
+    // imaginary axis). Empty on a sound branch; the run reports each loudly.
+    std::vector<std::string> warnings;
 };
 
 // Newton on f(u, lambda) = 0 at fixed lambda from a guess. Throws ConvergenceError.

@@ -1,6 +1,8 @@
 #pragma once
 // The first Lyapunov coefficient at a Hopf point: its sign says whether the bifurcating cycles
 // are stable (l1 < 0, supercritical) or unstable (l1 > 0, subcritical).
+#include <string>
+
 #include "f15/engine/problem.hpp"
 
 namespace f15::engine {
@@ -20,6 +22,12 @@ double first_lyapunov_coefficient(const Problem& p, const Vector& u, double lamb
 // the jump over the step and the value scales as 1/step: l1 is not defined there.
 struct LyapunovEstimate {
     double value = 0.0;            // at the standard steps
+    // The smallest modulus of the Jacobian's other eigenvalues (the pair +-iw left out) over w.
+    // Below kZeroHopfConditioning a zero eigenvalue sits beside the pair (a zero-Hopf point, a
+    // fold and a Hopf point together): the formula's A^-1 grows without bound there and l1 is
+    // not defined. Eigenvalues, not singular values: a ratio of rates, so it does not depend on
+    // the states' units (the F-15's mix degrees, rad/s and ft/s/1000).
+    double conditioning = 1.0;
     double at_double_steps = 0.0;  // at steps twice as large
     double terms = 0.0;            // the size of the formula's terms, (|C| + 2|B s1| + |B s2|) / (2 w)
     double rounding = 0.0;         // a bound on the differences' rounding error, 1e3 eps |A| / h_C^2 / (2 w)
@@ -27,8 +35,17 @@ struct LyapunovEstimate {
     // (at a GH point of a system without quadratic terms). Smooth points agree to about 1e-8 of
     // the terms; at a kink the value halves when the steps double.
     bool defined() const;
+    bool zero_hopf() const;
     double value_if_defined() const;  // value, or NaN where not defined
+    std::string why_undefined() const;  // the note for a point where l1 is not defined
 };
+// A located Hopf point next to a fold has its zero eigenvalue within the location's error:
+// locating to 1e-10 in the parameter, where the parameter goes as the square of the distance to
+// the fold, leaves an eigenvalue near 1e-5 (relative to w); the smallest ratio at the F-15's Hopf
+// points is far above this bound (README, numerical choices).
+inline constexpr double kZeroHopfConditioning = 1e-4;
+// That ratio for the Jacobian A at a Hopf point of frequency omega.
+double zero_hopf_ratio(const Matrix& A, double omega);
 LyapunovEstimate first_lyapunov_coefficient_checked(const Problem& p, const Vector& u, double lambda, double omega);
 
 }  // namespace f15::engine
