@@ -4,6 +4,7 @@
 // tolerance, old and new, and the claims it touches; `--sensitivity` tabulates the effect of
 // every rejected candidate of the spec's ambiguity table on the claims.
 #include <cstdio>
+#include <new>
 #include <stdexcept>
 #include <iostream>
 
@@ -44,6 +45,24 @@ golden::ModelEdit edit_for_variant(const std::string& name) {
 
 }  // namespace
 
+void check_drift_options(const std::string& variant, const std::string& candidate) {
+    if (!variant.empty() && !candidate.empty())
+        throw std::invalid_argument("--variant and --candidate: give one model edit at a time");
+    if (!variant.empty()) {
+        try {
+            model::variant_by_name(variant);
+        } catch (const std::invalid_argument& e) {
+            throw std::invalid_argument(std::string("--variant: ") + e.what());
+        }
+    }
+    if (!candidate.empty()) {
+        const auto colon = candidate.find(':');
+        if (colon == std::string::npos) throw std::invalid_argument("--candidate: write AMBIGUITY:SOURCE, e.g. A-27:seed");
+        model::ModelVariant probe;
+        probe.use_candidate(candidate.substr(0, colon), candidate.substr(colon + 1));  // validates
+    }
+}
+
 int run_bless(const std::string& repository, std::ostream& out, std::ostream& err) {
     try {
         if (!repository.empty()) golden::set_repository_root(repository);
@@ -66,6 +85,8 @@ int run_bless(const std::string& repository, std::ostream& out, std::ostream& er
         golden::write_baselines(fresh);
         out << "f15check bless: wrote " << golden::repository_root() << "/golden/baselines.json (" << fresh["equilibria"].size()
             << " runs, " << fresh["simulations"].size() << " simulations); review it as a diff before committing\n";
+    } catch (const std::bad_alloc&) {
+        throw;  // exit 3 (main.cpp)
     } catch (const std::exception& e) {
         err << "f15check bless: " << e.what() << " (the old baselines are untouched)\n";
         return 2;
@@ -76,6 +97,7 @@ int run_bless(const std::string& repository, std::ostream& out, std::ostream& er
 int run_drift(const std::string& repository, const std::string& variant, const std::string& candidate, bool sensitivity,
               std::ostream& out, std::ostream& err) {
     try {
+        check_drift_options(variant, candidate);  // before any computing
         if (!repository.empty()) golden::set_repository_root(repository);
         if (sensitivity) {
             out << "transcription sensitivity: each rejected candidate of the spec's ambiguity table put in alone\n";
@@ -97,11 +119,7 @@ int run_drift(const std::string& repository, const std::string& variant, const s
         if (!variant.empty()) {
             golden::set_model_edit(edit_for_variant(variant), "variant " + variant);
         } else if (!candidate.empty()) {
-            const auto colon = candidate.find(':');
-            if (colon == std::string::npos) throw std::invalid_argument("--candidate: write AMBIGUITY:SOURCE, e.g. A-27:seed");
-            const std::string amb = candidate.substr(0, colon), src = candidate.substr(colon + 1);
-            model::ModelVariant probe;
-            probe.use_candidate(amb, src);  // validates
+            const std::string amb = candidate.substr(0, candidate.find(':')), src = candidate.substr(candidate.find(':') + 1);
             golden::set_model_edit([amb, src](model::ModelVariant& v) { v.use_candidate(amb, src); }, "candidate " + candidate);
         }
         const auto fresh = golden::compute_baselines();
@@ -127,6 +145,8 @@ int run_drift(const std::string& repository, const std::string& variant, const s
             out << "f15check drift: " << changed << " claim checks moved\n";
         }
         return items.empty() ? 0 : 1;
+    } catch (const std::bad_alloc&) {
+        throw;  // exit 3 (main.cpp)
     } catch (const std::exception& e) {
         err << "f15check drift: " << e.what() << "\n";
         return 2;

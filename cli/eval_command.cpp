@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "commands.hpp"
+#include "f15/aircraft/physical_range.hpp"
 #include "f15/aircraft/reference_options.hpp"
 #include "f15/model/domain.hpp"
 #include "f15/model/fast_model.hpp"
@@ -82,13 +83,36 @@ void check_finite(const double* v, int n, const std::string& where) {
     }
 }
 
+// Whether a parameter lies outside its physical range (aircraft/physical_range.hpp), which is an
+// error unless the input sets "allow_outside_physical_range": true.
+bool outside_physical_range(const json& obj, const model::ParamVector& p, const std::string& where) {
+    bool allowed = false;
+    if (obj.contains(aircraft::kAllowOutsidePhysicalRange)) {
+        if (!obj.at(aircraft::kAllowOutsidePhysicalRange).is_boolean())
+            throw InputError(where + "." + aircraft::kAllowOutsidePhysicalRange + ": must be true or false");
+        allowed = obj.at(aircraft::kAllowOutsidePhysicalRange).get<bool>();
+    }
+    bool outside = false;
+    for (int i = 0; i < 8; ++i) {
+        const std::string v = aircraft::physical_range_violation(i, p[i]);
+        if (v.empty()) continue;
+        if (!allowed)
+            throw InputError(where + ".params[" + std::to_string(i) + "]: " + v + " (set \"" + aircraft::kAllowOutsidePhysicalRange +
+                             "\": true to study it)");
+        outside = true;
+    }
+    return outside;
+}
+
 std::string evaluate_one(const json& obj, const std::string& where) {
     if (!obj.is_object()) throw InputError(where + ": must be an object with \"state\" and \"params\"");
     for (const auto& item : obj.items()) {
-        static const std::array<const char*, 6> known = {"form", "variant", "state", "params", "thrust_input", "overrides"};
+        static const std::array<const char*, 7> known = {"form", "variant", "state", "params", "thrust_input", "overrides",
+                                                         aircraft::kAllowOutsidePhysicalRange};
         if (std::find(known.begin(), known.end(), item.key()) == known.end()) {
             throw InputError(where + "." + item.key() + ": unknown field; allowed: " +
-                             allowed_list({"form", "variant", "state", "params", "thrust_input", "overrides"}));
+                             allowed_list({"form", "variant", "state", "params", "thrust_input", "overrides",
+                                           aircraft::kAllowOutsidePhysicalRange}));
         }
     }
     const std::string form = get_string(obj, where, "form", "fast");
@@ -128,6 +152,7 @@ std::string evaluate_one(const json& obj, const std::string& where) {
     const auto p = read_vector<model::ParamVector>(obj, where, "params");
     model::check_state(u, where + ".state");
     model::check_params(p, where + ".params");
+    const bool outside = outside_physical_range(obj, p, where);
 
     std::string out = "{\n  \"f\": ";
     if (form == "fast") {
@@ -153,6 +178,7 @@ std::string evaluate_one(const json& obj, const std::string& where) {
         const model::Coefficients c{double(C.CX), double(C.CY), double(C.CZ), double(C.CLM), double(C.CMM), double(C.CNM)};
         out += vector_json(f.data(), 8) + ",\n  \"coefficients\": " + coefficients_json(c);
     }
+    if (outside) out += ",\n  \"outside_physical_range\": true";  // only then: the usual output is unchanged
     return out + "\n}";
 }
 

@@ -12,9 +12,16 @@
 #include <string>
 #include <unistd.h>
 
+#include "robustness_helpers.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
+
+using robustness::one_line;
+using robustness::shell_status;
+using robustness::slurp;
+using robustness::snapshot;
 
 struct Outcome {
     int status;
@@ -55,7 +62,7 @@ std::string sim_file(const std::string& extra, const std::string& start = kGoodS
 // (the message ends "(schema ID at /pointer)"), the loaders' model-dependent checks, the numerics,
 // or the file system.
 std::string error_class(const std::string& err) {
-    if (err.find(": not valid JSON") != std::string::npos) return "json";
+    if (err.find(": not valid JSON") != std::string::npos || err.find(": duplicate key") != std::string::npos) return "json";
     if (err.find("(schema f15check-") != std::string::npos) return "schema";
     if (err.find("did not converge") != std::string::npos) return "numerical";
     if (err.find("cannot be opened") != std::string::npos) return "io";
@@ -66,20 +73,6 @@ std::string replaced(std::string s, const std::string& from, const std::string& 
     return s.replace(s.find(from), from.size(), to);
 }
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-// Every file under a folder with its bytes (to assert that nothing was written or left behind).
-std::map<std::string, std::string> snapshot(const fs::path& dir) {
-    std::map<std::string, std::string> m;
-    for (const auto& e : fs::recursive_directory_iterator(dir))
-        if (e.is_regular_file()) m[fs::relative(e.path(), dir).string()] = slurp(e.path());
-    return m;
-}
 
 // A copy of the repository's inputs (run files, simulation files, golden data) to break.
 fs::path temporary_repository(const std::string& tag) {
@@ -93,13 +86,6 @@ fs::path temporary_repository(const std::string& tag) {
     return dir;
 }
 
-int shell_status(const std::string& cmd) {
-    const int rc = std::system(cmd.c_str());
-    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
-
-// One line on stderr (what the README promises): the message and its newline.
-bool one_line(const std::string& err) { return !err.empty() && err.find('\n') == err.size() - 1; }
 
 // A malformed file, the class of check that must reject it and a part of the message.
 struct Case {
@@ -156,7 +142,7 @@ TEST_CASE("malformed run files are rejected with the field named, and nothing is
         {"not JSON", "{\"schema\": ", "json", "not valid JSON"},
         {"top level array", "[1, 2]", "schema", "(top level): must be a JSON object"},
         {"wrong schema", "{\"schema\": \"f15check-run/9\", \"name\": \"t\"}", "schema", "schema: must be \"f15check-run/1\""},
-        {"unknown field", run_file("\"colour\": 3"), "schema", "colour: unknown field (allowed: kind, name, schema, branch_switching, claims, description, direction"},
+        {"unknown field", run_file("\"colour\": 3"), "schema", "colour: unknown field (allowed: kind, name, schema, allow_outside_physical_range, branch_switching, claims, description, direction"},
         {"missing name", "{\"schema\": \"f15check-run/1\", \"kind\": \"equilibrium\"}", "schema", "name: missing (schema f15check-run/1 at /name)"},
         {"missing kind", "{\"schema\": \"f15check-run/1\", \"name\": \"t\"}", "schema", "kind: missing"},
         {"empty name", replaced(run_file(""), "\"name\": \"t\"", "\"name\": \"\""), "schema", "name: must be a non-empty string"},
@@ -205,6 +191,18 @@ TEST_CASE("malformed run files are rejected with the field named, and nothing is
         {"simulation field in an equilibrium run", run_file("\"duration\": 5"), "schema", "duration: unknown field"},
         {"start that does not converge", run_file("", R"("start": {"state": [40, 10, 2, 1, -2, 30, 40, 0.9], "params": [-19.14, 0, 0, 4, 4, 0, 0, 8]})"),
          "numerical", "Newton did not converge"},
+        {"simulation file given to run", sim_file(""), "semantic", "kind: \"simulation\" files are integrated by `f15check simulate"},
+        {"duplicate key", run_file("\"direction\": \"both\", \"direction\": \"increasing\""), "json", "direction: duplicate key"},
+        {"duplicate nested key", run_file("", R"("start": {"state": [72.44, -4.68, 0.612, -0.0875, 1.932, -17.56, -2.59, 0.2329], "params": [-19.14, 0, 0, 4.15, 4.15, 0, 0, 8.3], "params": [0, 0, 0, 4, 4, 0, 0, 8]})"),
+         "json", "start.params: duplicate key"},
+        {"points beyond the memory limit", run_file("\"settings\": {\"ds\": 1e-9, \"ds_max\": 1e-9, \"ds_min\": 1e-14, \"max_points\": 1000000}"), "semantic",
+         "settings.max_points: 6e+06 points (max_points 1000000 x 6 branches) would need about 36 GB of memory; the limit is 2 GB"},
+        {"elevator beyond its travel", run_file("", R"("start": {"state": [72.44, -4.68, 0.612, -0.0875, 1.932, -17.56, -2.59, 0.2329], "params": [-1.2e39, 0, 0, 4.15, 4.15, 0, 0, 8.3]})",
+                                                "\"rudder\"", "[-30, 30]"),
+         "semantic", "start.params[0]: -1.2e+39 is outside the physical range [-30, 15] deg of elevator (set \"allow_outside_physical_range\": true to study it)"},
+        {"range beyond the physical range", run_file("", kGoodStart, "\"elevator\"", "[-30, 50]"), "semantic",
+         "range[1]: 50 is outside the physical range [-30, 15] deg of elevator"},
+        {"physical-range opt-out not a boolean", run_file("\"allow_outside_physical_range\": 1"), "schema", "allow_outside_physical_range: must be true or false"},
     };
     expect_rejected("run", cases);
 }
@@ -236,6 +234,12 @@ TEST_CASE("malformed two-parameter run files are rejected with the field named, 
          "start.near: 40.000000 lies outside range"},
         {"unknown field", curve(hb, "\"total_thrust\"", "[0, 30]", "\"colour\": 1"), "colour: unknown field"},
         {"bad setting", curve(hb, "\"total_thrust\"", "[0, 30]", "\"settings\": {\"ds\": 0}"), "settings.ds: 0 is outside the allowed range"},
+        {"second range beyond the physical range", curve(hb, "\"total_thrust\"", "[-1e300, 1e300]", "\"settings\": {\"max_points\": 1000000}"),
+         "second_range[0]: -1e+300 is outside the physical range [0, 60] klbf of total_thrust"},
+        {"curve points beyond the memory limit", curve(hb, "\"total_thrust\"", "[0, 30]", "\"settings\": {\"max_points\": 1000000}"),
+         "settings.max_points: 2e+06 points (max_points 1000000 x 2 curves) would need about"},
+        {"max_points not an integer", curve(hb, "\"total_thrust\"", "[0, 30]", "\"settings\": {\"max_points\": 20.5}"),
+         "settings.max_points: must be an integer"},
     };
     expect_rejected_beside_spin_elevator(cases);
 }
@@ -261,6 +265,13 @@ TEST_CASE("malformed periodic-orbit run files are rejected with the field named,
         {"ncol too large", cycles(hb, "\"settings\": {\"ncol\": 9}"), "settings.ncol: 9 is outside the allowed range"},
         {"unknown setting", cycles(hb, "\"settings\": {\"nmx\": 9}"), "settings.nmx: unknown field"},
         {"ds above ds_max", cycles(hb, "\"settings\": {\"ds\": 5, \"ds_max\": 1}"), "settings: need ds_min <= ds <= ds_max"},
+        {"ntst not an integer", cycles(hb, "\"settings\": {\"ntst\": 4.9}"), "settings.ntst: must be an integer in [4, 1000]"},
+        {"orbits beyond the memory limit", cycles(hb, "\"settings\": {\"max_points\": 100000, \"ntst\": 1000, \"ncol\": 7}"),
+         "settings.max_points: 7e+08 collocation nodes (max_points 100000 orbits of ntst*ncol+1 = 7001) would need about"},
+        {"start run names a periodic file (this one)", cycles(R"({"run": "in", "type": "HB", "near": -15.8})"),
+         "start.run: the equilibrium run cannot be used: "},
+        {"start run names a periodic file: the kind is named", cycles(R"({"run": "in", "type": "HB", "near": -15.8})"),
+         "kind: \"periodic\" is not an equilibrium run"},
     };
     expect_rejected_beside_spin_elevator(cases);
 }
@@ -286,22 +297,14 @@ TEST_CASE("malformed simulation files are rejected with the field named, and not
         {"bad tolerance", sim_file("\"tolerance\": {\"absolute\": 1}"), "schema", "tolerance.absolute: 1 is outside the allowed range [1e-14, 0.01]"},
         {"unknown recovery field", sim_file("\"recovery\": {\"beta\": 1}"), "schema", "recovery.beta: unknown field (allowed: alpha_below_deg, hold_s, yaw_rate_below)"},
         {"start outside the model", sim_file("", R"("start": {"state": [10, 0, 0, 0, 0, 0, 0, 20], "params": [-19.14, 0, 0, 4, 4, 0, 0, 8]})"), "semantic", "start.state[7] (V/1000)"},
+        {"a billion output rows", replaced(sim_file("\"output_step\": 1e-4"), "\"duration\": 1", "\"duration\": 1e5"), "semantic",
+         "output_step: duration 100000 s / output_step 0.0001 s = 1e+09 output rows; the limit is 1e+06"},
+        {"rudder of 1e300", sim_file("\"controls\": [{\"at\": 0, \"set\": {\"rudder\": 1e300}}]"), "semantic",
+         "controls[0].set.rudder: 1e+300 is outside the physical range [-30, 30] deg of rudder"},
+        {"thrust beyond the physical range at the start", sim_file("", R"("start": {"state": [72.44, -4.68, 0.612, -0.0875, 1.932, -17.56, -2.59, 0.2329], "params": [-19.14, 0, 0, 4.15, 99, 0, 0, 8.3]})"),
+         "semantic", "start.params[4]: 99 is outside the physical range [-5, 30] klbf of thrust_right"},
     };
     expect_rejected("simulate", cases);
-}
-
-TEST_CASE("bad command lines are rejected by the tool", "[robustness]") {
-    auto status = [](const std::string& args) {
-        const int rc = std::system((std::string(F15CHECK_EXE) + " " + args + " > /dev/null 2>&1").c_str());
-        return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-    };
-    CHECK(status("") != 0);                                     // a subcommand is required
-    CHECK(status("fly") != 0);                                  // unknown subcommand
-    CHECK(status("run") != 0);                                  // RUNFILE and --out missing
-    CHECK(status("run /nonexistent.json --out /tmp/x") == 2);   // cannot be opened
-    CHECK(status("drift --variant f14") == 2);                  // unknown variant
-    CHECK(status("drift --candidate A-99:seed") == 2);          // unknown candidate
-    CHECK(status("drift --candidate nonsense") == 2);           // not AMBIGUITY:SOURCE
 }
 
 TEST_CASE("the same run twice gives bit-identical output files, whatever the thread count", "[robustness][determinism]") {

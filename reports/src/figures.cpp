@@ -2,6 +2,8 @@
 
 #include "gnuplot.hpp"
 
+#include "f15/io/atomic_file.hpp"
+
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -21,11 +23,9 @@ const char* kStyle =
 
 }  // namespace
 
-void write_text(const fs::path& p, const std::string& s) {
-    std::ofstream out(p);
-    out << s;
-    if (!out) throw std::runtime_error(p.string() + ": cannot write");
-}
+// Inside the report's staging folder: every write and the close checked (a full disk is an
+// error, not a cut file); the folder's commit syncs it.
+void write_text(const fs::path& p, const std::string& s) { io::write_file_checked(p, s); }
 
 // Runs gnuplot on a script; the SVG appears under a temporary name and is renamed when complete.
 void run_gnuplot(const fs::path& script, const fs::path& svg_tmp, const fs::path& svg) {

@@ -17,6 +17,8 @@
 #include "f15/golden/baselines.hpp"
 #include "f15/golden/scorecard.hpp"
 #include "f15/golden/thesis_runs.hpp"
+#include "f15/io/atomic_file.hpp"
+#include "f15/io/output_folder.hpp"
 #include "f15/reports/auto_format.hpp"
 #include "f15/reports/figures.hpp"
 #include "f15/reports/region_maps.hpp"
@@ -76,13 +78,14 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
     const auto t_all = Clock::now();
     ReportSummary summary;
     const fs::path root = golden::repository_root();
-    const fs::path tmp = out.parent_path() / (out.filename().string() + ".tmp-" + std::to_string(::getpid()));
-    std::error_code ec;
-    fs::remove_all(tmp, ec);
+    // Checked before any computing; the report is built in its staging folder and replaces the
+    // old report only when complete and on disk (f15/io/output_folder.hpp).
+    io::OutputFolder folder(out, "report");
+    const fs::path tmp = folder.staging();
     fs::create_directories(tmp / "figures");
     std::map<std::string, double> part_seconds;
 
-    try {
+    {
         const json claims = golden::load_claims();
         // Thesis values to overlay, per run.
         std::map<std::string, std::vector<Overlay>> overlays;
@@ -430,17 +433,9 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
             h << "<tr><th>wall time: " << esc(part) << "</th><td>" << num(s) << " s</td></tr>\n";
         summary.seconds = since(t_all);
         h << "<tr><th>wall time: whole report</th><td>" << num(summary.seconds) << " s</td></tr>\n</table>\n</body></html>\n";
-        std::ofstream(tmp / "index.html") << h.str();
-        if (!fs::exists(tmp / "index.html")) throw std::runtime_error((tmp / "index.html").string() + ": cannot write");
-    } catch (...) {
-        fs::remove_all(tmp, ec);
-        throw;
+        io::write_file_atomically(tmp / "index.html", h.str());
     }
-    // Replace the old report whole.
-    const fs::path old = out.parent_path() / (out.filename().string() + ".old-" + std::to_string(::getpid()));
-    if (fs::exists(out)) fs::rename(out, old);
-    fs::rename(tmp, out);
-    fs::remove_all(old, ec);
+    folder.commit();
     return summary;
 }
 

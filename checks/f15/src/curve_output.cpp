@@ -49,15 +49,18 @@ json curve_json(const CurveRunResult& r) {
         curves.push_back({{"id", c}, {"origin", r.curves[c].origin}, {"stop_reason", r.curves[c].curve.stop_reason},
                           {"failed", r.curves[c].curve.failed}, {"points", points}});
     }
-    return {{"schema", "f15check-curve/1"},
-            {"run", r.spec.name},
-            {"kind", engine::to_string(r.spec.start_type)},
-            {"parameters", {curve_parameter_name(r.first_parameter), curve_parameter_name(r.spec.second_parameter)}},
-            {"variant", r.start_run.variant.name},
-            {"start", {{"run", r.spec.start_run},
+    json j = {{"schema", "f15check-curve/1"},
+              {"run", r.spec.name},
+              {"kind", engine::to_string(r.spec.start_type)},
+              {"parameters", {curve_parameter_name(r.first_parameter), curve_parameter_name(r.spec.second_parameter)}},
+              {"variant", r.start_run.variant.name},
+              {"start", {{"run", r.spec.start_run},
                        {"type", engine::to_string(r.spec.start_type)},
                        {"parameter", {{"name", curve_parameter_name(r.first_parameter)}, {"value", r.start_point.lambda}}}}},
-            {"curves", curves}};
+              {"curves", curves}};
+    // Only when a run file opted in to values beyond the physical ranges (physical_range.hpp).
+    if (!r.spec.outside_physical_range.empty()) j["outside_physical_range"] = r.spec.outside_physical_range;
+    return j;
 }
 
 json curve_special_points_json(const CurveRunResult& r) {

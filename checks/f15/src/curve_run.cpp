@@ -29,6 +29,9 @@ CurveRunResult run_curve(const CurveRunSpec& spec, const RunResult& start_run) {
     CurveRunResult result;
     result.spec = spec;
     result.start_run = start_run.spec;
+    // The start run's values beyond the physical ranges are the curve's too (its outputs list them).
+    for (const auto& f : start_run.spec.outside_physical_range)
+        result.spec.outside_physical_range.push_back(spec.start_run + ".json: " + f);
     result.start_run_seconds = start_run.wall_seconds;
     result.first_parameter = start_run.spec.parameter;
     const int a = result.first_parameter, b = spec.second_parameter;

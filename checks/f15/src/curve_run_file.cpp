@@ -11,10 +11,10 @@ using nlohmann::json;
 
 CurveRunSpec parse_curve_run(const json& doc, const std::string& source) {
     check_run_file_schema(doc, source);
-    const JsonReader r(source);
+    const JsonReader r(source, allows_outside_physical_range(doc));
     if (!doc.is_object()) r.fail("(top level)", "must be a JSON object");
     r.only(doc, {"schema", "name", "description", "claims", "kind", "start", "second_parameter", "range",
-                 "second_range", "direction", "settings"}, "");
+                 "second_range", "direction", "settings", kAllowOutsidePhysicalRange}, "");
     CurveRunSpec s;
     s.source = source;
     if (r.string(r.need(doc, "schema", ""), "schema") != "f15check-run/1") r.fail("schema", "must be \"f15check-run/1\"");
@@ -30,6 +30,8 @@ CurveRunSpec parse_curve_run(const json& doc, const std::string& source) {
                                                source + ": second_parameter");
     std::tie(s.range_min, s.range_max) = r.range(r.need(doc, "range", ""), "range");
     std::tie(s.second_min, s.second_max) = r.range(r.need(doc, "second_range", ""), "second_range");
+    r.physical(s.second_parameter, s.second_min, "second_range[0]", s.outside_physical_range);
+    r.physical(s.second_parameter, s.second_max, "second_range[1]", s.outside_physical_range);
     if (s.start_near < s.range_min || s.start_near > s.range_max)
         r.fail("start.near", std::to_string(s.start_near) + " lies outside range [" + std::to_string(s.range_min) + ", " +
                                  std::to_string(s.range_max) + "]");
@@ -54,11 +56,15 @@ CurveRunSpec parse_curve_run(const json& doc, const std::string& source) {
         r.only(st, {"ds", "ds_min", "ds_max", "max_points"}, "settings.");
         r.step_settings(st, cs, 1e6);
     }
+    const int curves = s.direction == Direction::both ? 2 : 1;
+    check_memory(r, "settings.max_points", double(cs.max_points) * curves, kBytesPerCurvePoint,
+                 "points (max_points " + std::to_string(cs.max_points) + " x " + std::to_string(curves) + (curves == 1 ? " curve)" : " curves)"),
+                 "lower settings.max_points");
     return s;
 }
 
 CurveRunSpec read_curve_run_file(const std::filesystem::path& path) {
-    return parse_curve_run(read_json_file(path), path.string());
+    return parse_curve_run(read_json_file(path), source_name(path));
 }
 
 }  // namespace f15::aircraft

@@ -41,17 +41,20 @@ std::pair<engine::Vector, engine::Vector> orbit_extent(const engine::Orbit& o) {
 json orbits_json(const CycleRunResult& r) {
     json orbits = json::array();
     for (const auto& o : r.family.orbits) orbits.push_back(orbit_fields(r, o));
-    return {{"schema", "f15check-orbits/1"},
-            {"run", r.spec.name},
-            {"parameter", parameter_name(r)},
-            {"variant", r.variant_name},
-            {"ntst", r.spec.settings.ntst},
-            {"ncol", r.spec.settings.ncol},
-            {"hopf", {{"parameter", r.hopf.lambda}, {"state", vector_json(r.hopf.u)}, {"frequency", r.hopf.frequency},
-                      {"lyapunov1", r.hopf.lyapunov1}}},
-            {"stop_reason", r.family.stop_reason},
-            {"failed", r.family.failed},
-            {"orbits", orbits}};
+    json j = {{"schema", "f15check-orbits/1"},
+              {"run", r.spec.name},
+              {"parameter", parameter_name(r)},
+              {"variant", r.variant_name},
+              {"ntst", r.spec.settings.ntst},
+              {"ncol", r.spec.settings.ncol},
+              {"hopf", {{"parameter", r.hopf.lambda}, {"state", vector_json(r.hopf.u)}, {"frequency", r.hopf.frequency},
+                        {"lyapunov1", r.hopf.lyapunov1}}},
+              {"stop_reason", r.family.stop_reason},
+              {"failed", r.family.failed},
+              {"orbits", orbits}};
+    // Only when a run file opted in to values beyond the physical ranges (physical_range.hpp).
+    if (!r.spec.outside_physical_range.empty()) j["outside_physical_range"] = r.spec.outside_physical_range;
+    return j;
 }
 
 json cycle_special_points_json(const CycleRunResult& r) {

@@ -10,9 +10,9 @@ namespace f15::aircraft {
 
 CycleRunSpec parse_cycle_run(const json& doc, const std::string& source, const std::filesystem::path& dir) {
     check_run_file_schema(doc, source);
-    const JsonReader r(source);
+    const JsonReader r(source, allows_outside_physical_range(doc));
     if (!doc.is_object()) r.fail("(top level)", "must be a JSON object");
-    r.only(doc, {"schema", "name", "description", "claims", "kind", "start", "range", "settings"}, "");
+    r.only(doc, {"schema", "name", "description", "claims", "kind", "start", "range", "settings", kAllowOutsidePhysicalRange}, "");
     if (r.string(r.need(doc, "schema", ""), "schema") != "f15check-run/1") r.fail("schema", "must be \"f15check-run/1\"");
     const std::string kind = r.string(r.need(doc, "kind", ""), "kind");
     if (kind != "periodic") r.fail("kind", "\"" + kind + "\" is not a periodic-orbit run (allowed: periodic)");
@@ -29,9 +29,15 @@ CycleRunSpec parse_cycle_run(const json& doc, const std::string& source, const s
     } catch (const RunFileError& e) {
         r.fail("start.run", std::string("the equilibrium run cannot be used: ") + e.what());
     }
+    // The equilibrium run's values beyond the physical ranges are the family's too.
+    for (const auto& f : s.equilibrium.outside_physical_range) s.outside_physical_range.push_back(s.start.run + ".json: " + f);
     s.range_min = s.equilibrium.range_min;
     s.range_max = s.equilibrium.range_max;
-    if (doc.contains("range")) std::tie(s.range_min, s.range_max) = r.range(doc["range"], "range");
+    if (doc.contains("range")) {
+        std::tie(s.range_min, s.range_max) = r.range(doc["range"], "range");
+        r.physical(s.equilibrium.parameter, s.range_min, "range[0]", s.outside_physical_range);
+        r.physical(s.equilibrium.parameter, s.range_max, "range[1]", s.outside_physical_range);
+    }
     if (s.start.near < s.range_min || s.start.near > s.range_max)
         r.fail("start.near", std::to_string(s.start.near) + " lies outside range [" + std::to_string(s.range_min) + ", " +
                                  std::to_string(s.range_max) + "]");
@@ -46,17 +52,21 @@ CycleRunSpec parse_cycle_run(const json& doc, const std::string& source, const s
         const json& st = doc["settings"];
         if (!st.is_object()) r.fail("settings", "must be an object");
         r.only(st, {"ntst", "ncol", "ds", "ds_min", "ds_max", "max_points", "period_max", "adapt_every"}, "settings.");
-        if (st.contains("ntst")) cs.ntst = int(r.number(st["ntst"], "settings.ntst", 4, 1000));
-        if (st.contains("ncol")) cs.ncol = int(r.number(st["ncol"], "settings.ncol", 2, 7));
+        if (st.contains("ntst")) cs.ntst = r.integer(st["ntst"], "settings.ntst", 4, 1000);
+        if (st.contains("ncol")) cs.ncol = r.integer(st["ncol"], "settings.ncol", 2, 7);
         if (st.contains("period_max")) cs.period_max = r.number(st["period_max"], "settings.period_max", 1e-3, 1e6);
-        if (st.contains("adapt_every")) cs.adapt_every = int(r.number(st["adapt_every"], "settings.adapt_every", 1, 1e6));
+        if (st.contains("adapt_every")) cs.adapt_every = r.integer(st["adapt_every"], "settings.adapt_every", 1, 1e6);
         r.step_settings(st, cs, 1e5);
     }
+    check_memory(r, "settings.max_points", double(cs.max_points) * (cs.ntst * cs.ncol + 1), kBytesPerOrbitNode,
+                 "collocation nodes (max_points " + std::to_string(cs.max_points) + " orbits of ntst*ncol+1 = " +
+                     std::to_string(cs.ntst * cs.ncol + 1) + ")",
+                 "lower settings.max_points, ntst or ncol");
     return s;
 }
 
 CycleRunSpec read_cycle_run_file(const std::filesystem::path& path) {
-    return parse_cycle_run(read_json_file(path), path.string(), path.parent_path());
+    return parse_cycle_run(read_json_file(path), source_name(path), path == "-" ? std::filesystem::path(".") : path.parent_path());
 }
 
 }  // namespace f15::aircraft

@@ -25,10 +25,10 @@ RunSpec parse_run(const json& doc, const std::string& source) {
     check_run_file_schema(doc, source);
     // The schema has settled the structure and the fixed ranges; the checks below stay as a second
     // line and make those that depend on the model.
-    const JsonReader r(source);
+    const JsonReader r(source, allows_outside_physical_range(doc));
     if (!doc.is_object()) r.fail("(top level)", "must be a JSON object");
     r.only(doc, {"schema", "name", "description", "claims", "kind", "variant", "overrides", "start", "parameter",
-                 "range", "direction", "settings", "branch_switching", "max_branches"}, "");
+                 "range", "direction", "settings", "branch_switching", "max_branches", kAllowOutsidePhysicalRange}, "");
     RunSpec s;
     s.source = source;
     if (r.string(r.need(doc, "schema", ""), "schema") != "f15check-run/1") {
@@ -36,6 +36,8 @@ RunSpec parse_run(const json& doc, const std::string& source) {
     }
     r.header(doc, s.name, s.description, s.claims);
     const std::string kind = r.string(r.need(doc, "kind", ""), "kind");
+    if (kind == "periodic" || kind == "two_parameter" || kind == "simulation")
+        r.fail("kind", "\"" + kind + "\" is not an equilibrium run (an equilibrium run file is needed here)");
     if (kind != "equilibrium")
         r.fail("kind", "\"" + kind + "\" is not supported (allowed: equilibrium, periodic, two_parameter)");
 
@@ -106,6 +108,9 @@ RunSpec parse_run(const json& doc, const std::string& source) {
             throw RunFileError(source + ": " + e.what());
         }
     }
+    r.physical8(s.start_params, s.trim ? "start.trim.params" : "start.params", s.outside_physical_range);
+    r.physical(s.parameter, s.range_min, "range[0]", s.outside_physical_range);
+    r.physical(s.parameter, s.range_max, "range[1]", s.outside_physical_range);
     const double p0 = s.start_params[s.parameter];
     if (p0 < s.range_min || p0 > s.range_max) {
         r.fail("range", "the start value " + std::to_string(p0) + " of " + pname + " lies outside the range");
@@ -127,12 +132,25 @@ RunSpec parse_run(const json& doc, const std::string& source) {
         if (!doc["branch_switching"].is_boolean()) r.fail("branch_switching", "must be true or false");
         s.branch_switching = doc["branch_switching"].get<bool>();
     }
-    if (doc.contains("max_branches")) s.max_branches = int(r.number(doc["max_branches"], "max_branches", 1, 100));
+    if (doc.contains("max_branches")) s.max_branches = r.integer(doc["max_branches"], "max_branches", 1, 100);
+    const int branches = s.branch_switching ? s.max_branches : (s.direction == Direction::both ? 2 : 1);
+    check_memory(r, "settings.max_points", double(cs.max_points) * branches, kBytesPerEquilibriumPoint,
+                 "points (max_points " + std::to_string(cs.max_points) + " x " + std::to_string(branches) +
+                     (branches == 1 ? " branch)" : " branches)"),
+                 "lower settings.max_points or max_branches");
     return s;
 }
 
 RunSpec read_run_file(const std::filesystem::path& path) {
-    return parse_run(read_json_file(path), path.string());
+    return parse_run(read_json_file(path), source_name(path));
+}
+
+nlohmann::json read_run_document(const std::filesystem::path& path) { return read_json_file(path); }
+
+std::string run_file_source(const std::filesystem::path& path) { return source_name(path); }
+
+std::string run_document_kind(const nlohmann::json& doc) {
+    return doc.is_object() && doc.contains("kind") && doc["kind"].is_string() ? doc["kind"].get<std::string>() : "";
 }
 
 std::string run_file_kind(const std::filesystem::path& path) {

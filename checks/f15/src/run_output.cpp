@@ -35,11 +35,14 @@ json branch_json(const RunResult& r) {
         branches.push_back({{"id", b}, {"origin", cb.origin}, {"stop_reason", cb.branch.stop_reason},
                             {"failed", cb.branch.failed}, {"points", points}});
     }
-    return {{"schema", "f15check-branch/1"},
-            {"run", r.spec.name},
-            {"parameter", std::string(model::kParamNames[r.spec.parameter])},
-            {"variant", r.spec.variant.name},
-            {"branches", branches}};
+    json j = {{"schema", "f15check-branch/1"},
+              {"run", r.spec.name},
+              {"parameter", std::string(model::kParamNames[r.spec.parameter])},
+              {"variant", r.spec.variant.name},
+              {"branches", branches}};
+    // Only when the run file opted in to values beyond the physical ranges (physical_range.hpp).
+    if (!r.spec.outside_physical_range.empty()) j["outside_physical_range"] = r.spec.outside_physical_range;
+    return j;
 }
 
 json special_points_json(const RunResult& r) {

@@ -51,14 +51,14 @@ double locate(const Dense& dense, double a, double b, Pred pred) {
 
 SimulationSpec parse_simulation(const json& doc, const std::string& source) {
     check_run_file_schema(doc, source);
-    const JsonReader r(source);
+    const JsonReader r(source, allows_outside_physical_range(doc));
     if (!doc.is_object()) r.fail("(top level)", "must be a JSON object");
     SimulationSpec s;
     s.source = source;
     if (r.string(r.need(doc, "schema", ""), "schema") != "f15check-run/1") r.fail("schema", "must be \"f15check-run/1\"");
     if (r.string(r.need(doc, "kind", ""), "kind") != "simulation") r.fail("kind", "must be \"simulation\" for f15check simulate");
     r.only(doc, {"schema", "name", "description", "claims", "kind", "variant", "start", "perturbation", "controls",
-                 "duration", "output_step", "tolerance", "recovery"}, "");
+                 "duration", "output_step", "tolerance", "recovery", kAllowOutsidePhysicalRange}, "");
     s.name = r.string(r.need(doc, "name", ""), "name");
     if (doc.contains("description")) s.description = r.string(doc["description"], "description");
     if (doc.contains("claims")) {
@@ -75,6 +75,7 @@ SimulationSpec parse_simulation(const json& doc, const std::string& source) {
     r.only(start, {"state", "params", "equilibrium"}, "start.");
     s.start_state = r.vector8<model::StateVector>(r.need(start, "state", "start."), "start.state");
     s.start_params = r.vector8<model::ParamVector>(r.need(start, "params", "start."), "start.params");
+    r.physical8(s.start_params, "start.params", s.outside_physical_range);
     if (start.contains("equilibrium")) {
         if (!start["equilibrium"].is_boolean()) r.fail("start.equilibrium", "must be true or false");
         s.start_at_equilibrium = start["equilibrium"].get<bool>();
@@ -100,14 +101,21 @@ SimulationSpec parse_simulation(const json& doc, const std::string& source) {
             const json& set = r.need(c[i], "set", w + ".");
             if (!set.is_object() || set.empty()) r.fail(w + ".set", "must be an object of parameter: value");
             for (const auto& item : set.items()) {
-                step.set.emplace_back(parameter_index(item.key(), source + ": " + w + ".set"),
-                                      r.number(item.value(), w + ".set." + item.key()));
+                const std::string field = w + ".set." + item.key();
+                step.set.emplace_back(parameter_index(item.key(), source + ": " + w + ".set"), r.number(item.value(), field));
+                r.physical(step.set.back().first, step.set.back().second, field, s.outside_physical_range);
             }
             s.controls.push_back(step);
         }
     }
     s.duration = r.number(r.need(doc, "duration", ""), "duration", 1e-6, 1e5);
     if (doc.contains("output_step")) s.output_step = r.number(doc["output_step"], "output_step", 1e-4, s.duration);
+    if (const double rows = s.duration / s.output_step; rows > kMaxSimulationRows) {
+        std::ostringstream os;
+        os << "duration " << s.duration << " s / output_step " << s.output_step << " s = " << rows
+           << " output rows; the limit is " << kMaxSimulationRows << " (raise output_step or shorten the duration)";
+        r.fail("output_step", os.str());
+    }
     if (doc.contains("tolerance")) {
         const json& t = doc["tolerance"];
         r.only(t, {"absolute", "relative"}, "tolerance.");
@@ -125,7 +133,7 @@ SimulationSpec parse_simulation(const json& doc, const std::string& source) {
 }
 
 SimulationSpec read_simulation_file(const std::filesystem::path& path) {
-    return parse_simulation(read_json_file(path), path.string());
+    return parse_simulation(read_json_file(path), source_name(path));
 }
 
 SimulationResult simulate(const SimulationSpec& spec) {

@@ -37,6 +37,7 @@ struct CurveRunSpec {
     double range_min = 0, range_max = 0, second_min = 0, second_max = 0;
     Direction direction = Direction::both;
     engine::CurveSettings settings;
+    std::vector<std::string> outside_physical_range;  // fields beyond their physical range (opted in)
 };
 
 CurveRunSpec parse_curve_run(const nlohmann::json& doc, const std::string& source);

@@ -31,6 +31,7 @@ struct CycleRunSpec {
     RunSpec equilibrium;        // the run the Hopf point comes from (its variant and parameter)
     double range_min = 0.0, range_max = 0.0;
     engine::CycleSettings settings;
+    std::vector<std::string> outside_physical_range;  // fields beyond their physical range (opted in)
 };
 
 CycleRunSpec parse_cycle_run(const nlohmann::json& doc, const std::string& source, const std::filesystem::path& dir);

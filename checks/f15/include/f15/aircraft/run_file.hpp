@@ -70,10 +70,19 @@ struct RunSpec {
     engine::ContinuationSettings settings;
     bool branch_switching = true;
     int max_branches = 6;
+    std::vector<std::string> outside_physical_range;  // fields beyond their physical range (opted in)
 };
 
 RunSpec parse_run(const nlohmann::json& doc, const std::string& source);
 RunSpec read_run_file(const std::filesystem::path& path);
+
+// A run file's JSON document, read once ("-" is standard input; pipes and <(...) work), keys
+// unique; RunFileError naming the file, with the system's reason when it cannot be read.
+nlohmann::json read_run_document(const std::filesystem::path& path);
+// The name messages give the file: its path, or "(stdin)" for "-".
+std::string run_file_source(const std::filesystem::path& path);
+// The document's "kind", "" when it has none.
+std::string run_document_kind(const nlohmann::json& doc);
 
 // The "kind" of a run file ("equilibrium", "two_parameter", "simulation"), for code that walks a
 // folder of run files and reads each with its own parser. "" when the file is not a JSON object

@@ -55,6 +55,7 @@ struct SimulationSpec {
     double duration = 0.0, output_step = 0.1;
     double abs_tolerance = 1e-9, rel_tolerance = 1e-9;
     RecoveryDefinition recovery;
+    std::vector<std::string> outside_physical_range;  // fields beyond their physical range (opted in)
 };
 
 struct SimulationEvent {
