@@ -89,6 +89,9 @@ public:
         for (const json* s : parent) {
             if (step.index) {
                 if (s->contains("items") && (*s)["items"].is_object()) expand((*s)["items"], child_inst, out);
+                // A tuple ("items": [schema per index]), as the physical ranges of PAR(1..8).
+                const std::size_t k = std::strtoul(step.key.c_str(), nullptr, 10);
+                if (s->contains("items") && (*s)["items"].is_array() && k < (*s)["items"].size()) expand((*s)["items"][k], child_inst, out);
             } else if (s->contains("properties") && (*s)["properties"].contains(step.key)) {
                 expand((*s)["properties"][step.key], child_inst, out);
             } else if (s->contains("additionalProperties") && (*s)["additionalProperties"].is_object()) {
@@ -307,6 +310,9 @@ std::string JsonSchema::violation(const json& doc) const {
             what = (node && node->is_number() ? number_text(node->get<double>()) : std::string("the value")) +
                    " is outside the allowed range [" + number_text(bound(schemas, "minimum", -INFINITY)) + ", " +
                    number_text(bound(schemas, "maximum", INFINITY)) + "]";
+            // A leaf's "description" says what the bounds are (the physical ranges: where they
+            // come from and how to go beyond them).
+            if (const json* d = keyword(schemas, "description"); d && d->is_string()) what += " (" + d->get<std::string>() + ")";
             break;
         case Kind::enumeration: {
             std::string allowed;
