@@ -26,6 +26,18 @@
 
 extern char** environ;
 
+// AddressSanitizer (GCC defines __SANITIZE_ADDRESS__, Clang has the feature test).
+#if defined(__SANITIZE_ADDRESS__)
+#define F15_ADDRESS_SANITIZER 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define F15_ADDRESS_SANITIZER 1
+#endif
+#endif
+#ifndef F15_ADDRESS_SANITIZER
+#define F15_ADDRESS_SANITIZER 0
+#endif
+
 namespace fs = std::filesystem;
 using namespace robustness;
 
@@ -150,6 +162,14 @@ TEST_CASE("the output-folder helper refuses folders it did not write and replace
         const auto before = snapshot(root);
         CHECK_THROWS_WITH(f15::io::OutputFolder(root / "out", "equilibrium"), Catch::Contains("holds 'mine.txt', which f15check did not write"));
         CHECK(snapshot(root) == before);
+        // A file put in the folder while a run computes is seen at the commit too.
+        fs::remove(root / "out/mine.txt");
+        f15::io::OutputFolder f(root / "out", "equilibrium");
+        write(root / "out/late.txt", "late\n");
+        f15::io::write_file_checked(f.staging() / "branch.json", "new\n");
+        CHECK_THROWS_WITH(f.commit(), Catch::Contains("holds 'late.txt'"));
+        CHECK(slurp(root / "out/late.txt") == "late\n");
+        CHECK(slurp(root / "out/branch.json") == "branch.json\n");
     }
     SECTION("\".\" is the working folder: filled in place when empty, refused when it holds a user's file") {
         fs::create_directories(root / "here");
@@ -329,7 +349,7 @@ TEST_CASE("bad command lines exit 2 with one line, before any computing", "[robu
 }
 
 TEST_CASE("the memory a run asks for is bounded: refused at once, and an allocation failure exits 3 cleanly", "[robustness]") {
-#if defined(__SANITIZE_ADDRESS__)
+#if F15_ADDRESS_SANITIZER
     WARN("AddressSanitizer reserves terabytes of address space: ulimit -v cannot be used");
     return;
 #endif
@@ -383,6 +403,10 @@ TEST_CASE("the thesis's runs lie inside the physical ranges, and beyond them onl
 }
 
 TEST_CASE("report replaces an earlier run's folder whole through a trailing slash, its page complete", "[robustness][output_folder][report]") {
+#if F15_ADDRESS_SANITIZER
+    WARN("the report takes minutes under AddressSanitizer (the CI's sanitizer pass runs the robustness label); skipped there");
+    return;
+#endif
     const fs::path root = scratch("report_folder");
     write(root / "run.json", small_run(20));
     REQUIRE(tool("run run.json --out rep --quiet", root).status == 0);

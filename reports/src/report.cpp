@@ -9,7 +9,6 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <sstream>
-#include <unistd.h>
 
 #include "f15/aircraft/cycle_output.hpp"
 #include "f15/aircraft/curve_output.hpp"

@@ -104,6 +104,33 @@ private:
     std::vector<std::pair<fs::path, fs::path>> done_;
 };
 
+// The kind of run a folder holds ("" when new or empty); OutputFolderError when it is not the
+// tool's to replace.
+std::string replaceable_kind(const fs::path& target) {
+    std::error_code ec;
+    const auto st = fs::symlink_status(target, ec);
+    if (fs::exists(st)) {
+        if (!fs::is_directory(st))
+            throw OutputFolderError(target.string() + ": exists and is not a folder; nothing is written (choose another --out)");
+        const auto names = entries_of(target);
+        if (!names.empty()) {
+            if (std::find(names.begin(), names.end(), kOutputMarker) == names.end())
+                throw OutputFolderError(target.string() + ": the folder is not empty and was not written by f15check (no " +
+                                        kOutputMarker + "); nothing in it is deleted (choose a new or empty folder for --out)");
+            const json marker = read_marker(target);
+            const auto& listed = marker["entries"];
+            for (const auto& n : tree_of(target)) {
+                if (n == kOutputMarker) continue;
+                if (std::find(listed.begin(), listed.end(), json(n)) == listed.end())
+                    throw OutputFolderError(target.string() + ": holds '" + n + "', which f15check did not write; the folder is "
+                                            "not replaced (move the file away or choose another --out)");
+            }
+            return marker["kind"].get<std::string>();
+        }
+    }
+    return {};
+}
+
 }  // namespace
 
 fs::path normalized_folder(const fs::path& p) {
@@ -116,28 +143,9 @@ fs::path normalized_folder(const fs::path& p) {
     return a;
 }
 
-OutputFolder::OutputFolder(const fs::path& target, std::string kind) : target_(normalized_folder(target)), kind_(std::move(kind)) {
+OutputFolder::OutputFolder(const fs::path& target, std::string kind)
+    : target_(normalized_folder(target)), kind_(std::move(kind)), previous_kind_(replaceable_kind(target_)) {
     std::error_code ec;
-    const auto st = fs::symlink_status(target_, ec);
-    if (fs::exists(st)) {
-        if (!fs::is_directory(st))
-            throw OutputFolderError(target_.string() + ": exists and is not a folder; nothing is written (choose another --out)");
-        const auto names = entries_of(target_);
-        if (!names.empty()) {
-            if (std::find(names.begin(), names.end(), kOutputMarker) == names.end())
-                throw OutputFolderError(target_.string() + ": the folder is not empty and was not written by f15check (no " +
-                                        kOutputMarker + "); nothing in it is deleted (choose a new or empty folder for --out)");
-            const json marker = read_marker(target_);
-            const auto& listed = marker["entries"];
-            for (const auto& n : tree_of(target_)) {
-                if (n == kOutputMarker) continue;
-                if (std::find(listed.begin(), listed.end(), json(n)) == listed.end())
-                    throw OutputFolderError(target_.string() + ": holds '" + n + "', which f15check did not write; the folder is "
-                                            "not replaced (move the file away or choose another --out)");
-            }
-            previous_kind_ = marker["kind"].get<std::string>();
-        }
-    }
     const fs::path parent = target_.parent_path();
     // The first missing ancestor, removed again if nothing is committed.
     for (fs::path a = parent; !a.empty() && !fs::exists(a, ec); a = a.parent_path()) {
@@ -176,6 +184,7 @@ void OutputFolder::commit() {
     marker["entries"] = tree_of(staging_);  // all of it: a file added later anywhere is seen
     write_file_checked(staging_ / kOutputMarker, marker.dump(1) + "\n");
     sync_tree(staging_);
+    replaceable_kind(target_);  // again: a file put in the folder while the run computed is not deleted
 
     const InterruptsHeld hold;
     std::error_code ec;

@@ -13,7 +13,8 @@ struct ReportSummary {
 };
 
 // Writes the report into `out` (replaced whole at the end: a failure leaves the old one as it
-// was). Progress lines go to `progress`.
+// was). `out` must be new, empty or an f15check output folder (f15/io/output_folder.hpp), else
+// io::OutputFolderError before any computing. Progress lines go to `progress`.
 ReportSummary write_report(const std::filesystem::path& out, std::ostream& progress);
 
 }  // namespace f15::reports
