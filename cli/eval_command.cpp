@@ -8,6 +8,7 @@
 //   "jacobian": [[8x8]] dF/dU and "jacobian_params": [[8x8]] dF/dPAR (fast form only)}.
 #include <array>
 #include <iostream>
+#include <new>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
@@ -221,6 +222,8 @@ int run_eval(std::istream& in, std::ostream& out, std::ostream& err) {
             result = evaluate_one(doc, "input");
         }
         out << result << "\n";
+    } catch (const std::bad_alloc&) {
+        throw;  // exit 3 (main.cpp)
     } catch (const std::exception& e) {
         err << "f15check eval: " << e.what() << "\n";
         return 2;

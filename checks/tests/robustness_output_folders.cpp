@@ -37,6 +37,12 @@ extern char** environ;
 #ifndef F15_ADDRESS_SANITIZER
 #define F15_ADDRESS_SANITIZER 0
 #endif
+// Ends a test case early, with the reason, in the sanitizer build.
+#define F15_SKIP_UNDER_ASAN(why) \
+    if (F15_ADDRESS_SANITIZER) {  \
+        WARN(why);                \
+        return;                   \
+    }
 
 namespace fs = std::filesystem;
 using namespace robustness;
@@ -349,10 +355,7 @@ TEST_CASE("bad command lines exit 2 with one line, before any computing", "[robu
 }
 
 TEST_CASE("the memory a run asks for is bounded: refused at once, and an allocation failure exits 3 cleanly", "[robustness]") {
-#if F15_ADDRESS_SANITIZER
-    WARN("AddressSanitizer reserves terabytes of address space: ulimit -v cannot be used");
-    return;
-#endif
+    F15_SKIP_UNDER_ASAN("AddressSanitizer reserves terabytes of address space: ulimit -v cannot be used");
     const fs::path root = scratch("memory");
     // 150 MB of address space: the tool starts (about 40 MB) but 40,000 points (5 KB each) do not fit.
     const std::string limit = "ulimit -v 150000; ";
@@ -403,10 +406,7 @@ TEST_CASE("the thesis's runs lie inside the physical ranges, and beyond them onl
 }
 
 TEST_CASE("report replaces an earlier run's folder whole through a trailing slash, its page complete", "[robustness][output_folder][report]") {
-#if F15_ADDRESS_SANITIZER
-    WARN("the report takes minutes under AddressSanitizer (the CI's sanitizer pass runs the robustness label); skipped there");
-    return;
-#endif
+    F15_SKIP_UNDER_ASAN("the report takes minutes under AddressSanitizer (the CI's sanitizer pass runs the robustness label)");
     const fs::path root = scratch("report_folder");
     write(root / "run.json", small_run(20));
     REQUIRE(tool("run run.json --out rep --quiet", root).status == 0);
