@@ -1,7 +1,9 @@
 // The simulator against the analysis (label `simulation`): an equilibrium the analysis calls
 // stable stays put; one it calls unstable departs with the growth rate and frequency of its
 // critical eigenvalue pair; and the integrator tolerance used for the golden runs is set by a
-// convergence study of the event times.
+// convergence study of the event times. The events mean what a flight-dynamics reader takes
+// them to: a limit cycle is a sustained oscillation, and every step above alpha 90 deg (the
+// fits extrapolated) is flagged.
 #include <Eigen/Eigenvalues>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -10,6 +12,7 @@
 #include "f15/aircraft/equilibrium_problem.hpp"
 #include "f15/aircraft/simulation.hpp"
 #include "f15/engine/continuation.hpp"
+#include "f15/model/domain.hpp"
 
 using namespace f15;
 
@@ -133,4 +136,60 @@ TEST_CASE("a simulation is deterministic: the same run twice gives identical his
     const auto a = aircraft::simulate(s), b = aircraft::simulate(s);
     REQUIRE(a.x.size() == b.x.size());
     for (std::size_t i = 0; i < a.x.size(); ++i) CHECK((a.x[i].array() == b.x[i].array()).all());
+}
+
+namespace {
+aircraft::SimulationSpec from_table_one(int param, double value, double duration) {
+    aircraft::SimulationSpec s = free_flight(equilibrium(kTableOneGuess, spin_params(-19.14)), spin_params(-19.14), duration);
+    s.output_step = 0.05;
+    s.controls.push_back({0.0, {{param, value}}});
+    return s;
+}
+}  // namespace
+
+TEST_CASE("limit_cycle means a sustained oscillation: not fired by one that decays", "[simulation]") {
+    // Off the stable Table I spin by 2 deg of alpha: the oscillation decays back to it.
+    aircraft::SimulationSpec s = free_flight(equilibrium(kTableOneGuess, spin_params(-19.14)), spin_params(-19.14), 60.0);
+    s.perturbation[model::kAlphaDeg] = 2.0;
+    CHECK(aircraft::first_event(aircraft::simulate(s), "limit_cycle") == nullptr);
+    // Nose-down pitch vectoring: a decaying oscillation to the new spin (it fired the old rule at 7.08 s).
+    CHECK(aircraft::first_event(aircraft::simulate(from_table_one(model::kPitchVectorDeg, -20, 120)), "limit_cycle") == nullptr);
+    // Anti-spin rudder: recovery, then wing rock that keeps its amplitude.
+    const auto r = aircraft::simulate(from_table_one(model::kRudderDeg, 30, 60));
+    const auto* lc = aircraft::first_event(r, "limit_cycle");
+    REQUIRE(lc != nullptr);
+    CHECK(lc->t > aircraft::first_event(r, "recovery")->t);
+    CHECK(lc->state[model::kAlphaDeg] < 35);
+}
+
+TEST_CASE("past alpha 90 deg only when allowed, and every step there is flagged", "[simulation]") {
+    aircraft::SimulationSpec s = from_table_one(model::kRudderDeg, -30, 60);
+    const auto stopped = aircraft::simulate(s);
+    REQUIRE(aircraft::first_event(stopped, "domain_exit") != nullptr);
+    CHECK(aircraft::first_event(stopped, "extrapolation_start") == nullptr);
+    CHECK(stopped.extrapolated_steps == 0);
+    s.alpha_extrapolation_deg = 20;
+    const auto r = aircraft::simulate(s);
+    CHECK(aircraft::first_event(r, "domain_exit") == nullptr);
+    CHECK(r.extrapolated_steps > 0);
+    CHECK(r.extrapolated_time > 0);
+    // Each output sample above 90 deg lies in an interval an extrapolation_start opens and an
+    // extrapolation_end (or the end of the run) closes.
+    std::vector<std::pair<double, double>> above;
+    for (const auto& e : r.events) {
+        if (e.type == "extrapolation_start") above.push_back({e.t, r.t.back()});
+        if (e.type == "extrapolation_end") above.back().second = e.t;
+    }
+    REQUIRE_FALSE(above.empty());
+    double total = 0;
+    for (const auto& [a, b] : above) total += b - a;
+    CHECK(std::abs(total - r.extrapolated_time) < 1e-9);
+    for (std::size_t i = 0; i < r.t.size(); ++i) {
+        if (r.x[i][model::kAlphaDeg] <= model::kAlphaMaxDeg) continue;
+        bool inside = false;
+        for (const auto& [a, b] : above) inside = inside || (r.t[i] >= a && r.t[i] <= b);
+        CHECK(inside);
+    }
+    CHECK(r.alpha_max > 90);
+    CHECK(r.alpha_max <= 110);
 }

@@ -24,9 +24,14 @@ using State = std::array<double, 8>;
 
 model::StateVector to_vector(const State& s) { return model::StateVector(s.data()); }
 
-// Outside the model's domain: the reason, else empty.
-std::string domain_violation(const State& s) {
-    if (!(s[model::kAlphaDeg] >= model::kAlphaMinDeg && s[model::kAlphaDeg] <= model::kAlphaMaxDeg)) return "alpha left [-20, 90] deg";
+// Outside the simulation's domain: the reason, else empty. Alpha may go alpha_extra above the fits'
+// 90 deg (extrapolated; the caller flags that).
+std::string domain_violation(const State& s, double alpha_extra) {
+    if (!(s[model::kAlphaDeg] >= model::kAlphaMinDeg && s[model::kAlphaDeg] <= model::kAlphaMaxDeg + alpha_extra)) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "alpha left [-20, %g] deg", model::kAlphaMaxDeg + alpha_extra);
+        return buf;
+    }
     if (!(std::abs(s[model::kThetaDeg]) < model::kThetaLimitDeg)) return "|theta| reached 89.999 deg";
     if (!(s[model::kSpeedKfps] >= model::kSpeedMinKfps && s[model::kSpeedKfps] <= model::kSpeedMaxKfps)) return "V left [1, 10,000] ft/s";
     for (double v : s)
@@ -58,7 +63,7 @@ SimulationSpec parse_simulation(const json& doc, const std::string& source) {
     if (r.string(r.need(doc, "schema", ""), "schema") != "f15check-run/1") r.fail("schema", "must be \"f15check-run/1\"");
     if (r.string(r.need(doc, "kind", ""), "kind") != "simulation") r.fail("kind", "must be \"simulation\" for f15check simulate");
     r.only(doc, {"schema", "name", "description", "claims", "kind", "variant", "start", "perturbation", "controls",
-                 "duration", "output_step", "tolerance", "recovery"}, "");
+                 "duration", "output_step", "tolerance", "recovery", "alpha_extrapolation_deg"}, "");
     s.name = r.string(r.need(doc, "name", ""), "name");
     if (doc.contains("description")) s.description = r.string(doc["description"], "description");
     if (doc.contains("claims")) {
@@ -114,6 +119,8 @@ SimulationSpec parse_simulation(const json& doc, const std::string& source) {
         if (t.contains("absolute")) s.abs_tolerance = r.number(t["absolute"], "tolerance.absolute", 1e-14, 1e-2);
         if (t.contains("relative")) s.rel_tolerance = r.number(t["relative"], "tolerance.relative", 1e-14, 1e-2);
     }
+    if (doc.contains("alpha_extrapolation_deg"))
+        s.alpha_extrapolation_deg = r.number(doc["alpha_extrapolation_deg"], "alpha_extrapolation_deg", 0, 90);
     if (doc.contains("recovery")) {
         const json& rc = doc["recovery"];
         r.only(rc, {"alpha_below_deg", "yaw_rate_below", "hold_s"}, "recovery.");
@@ -161,8 +168,16 @@ SimulationResult simulate(const SimulationSpec& spec) {
     };
     int last_spin = spin_direction(x);
     double last_dalpha = 0.0;
-    std::vector<double> alpha_maxima;
+    // Sustained oscillation: alpha's extrema, and the peak-to-trough amplitude and period of each
+    // cycle from one maximum to the next.
+    double last_max = NAN, last_max_t = NAN, min_since = NAN;
+    std::vector<double> amplitudes, periods;
     bool limit_cycle_reported = false;
+    // Above alpha 90 deg: the fits extrapolated.
+    const double alpha_extra = spec.alpha_extrapolation_deg;
+    auto above_fits = [](const State& s) { return s[model::kAlphaDeg] > model::kAlphaMaxDeg; };
+    bool above = above_fits(x);
+    double above_since = 0.0;
     {
         State d;
         rhs(x, d, 0.0);
@@ -226,18 +241,37 @@ SimulationResult simulate(const SimulationSpec& spec) {
             const auto [ta, tb] = dense.do_step(rhs);
             ++out.steps;
             State xb = dense.current_state();
-            if (const std::string why = domain_violation(xb); !why.empty()) {
-                const double te = locate(dense, ta, tb, [](const State& s) { return !domain_violation(s).empty(); });
+            const bool above_before = above;
+            if (const std::string why = domain_violation(xb, alpha_extra); !why.empty()) {
+                const double te = locate(dense, ta, tb, [&](const State& s) { return !domain_violation(s, alpha_extra).empty(); });
                 emit_until(dense, te);
                 State xe;
                 dense.calc_state(te, xe);
                 add_event("domain_exit", te, xe, why);
                 out.completed = false;
+                if (alpha_extra > 0 && (above_before || above_fits(xe))) ++out.extrapolated_steps;
                 x = xe;
                 t = te;
                 break;
             }
             emit_until(dense, std::min(tb, t_end));
+            // Above alpha 90 deg (only reachable with alpha_extrapolation_deg > 0): each entry and
+            // return is an event, and every step that spends time there is counted.
+            const bool above_now = above_fits(xb);
+            if (above_now != above_before) {
+                const double tx = locate(dense, ta, tb, [&](const State& s) { return above_fits(s) == above_now; });
+                State xx;
+                dense.calc_state(tx, xx);
+                if (above_now) {
+                    above_since = tx;
+                    add_event("extrapolation_start", tx, xx, "alpha above 90 deg: the fits are extrapolated beyond their data");
+                } else {
+                    out.extrapolated_time += tx - above_since;
+                    add_event("extrapolation_end", tx, xx, "alpha back below 90 deg");
+                }
+            }
+            if (above_now || above_before) ++out.extrapolated_steps;
+            above = above_now;
             // Recovery: entry into the recovered region, confirmed when held for hold_s.
             const bool now = recovered(xb);
             if (now && !in_recovery) {
@@ -258,25 +292,48 @@ SimulationResult simulate(const SimulationSpec& spec) {
                 add_event("spin_direction_change", tc, xc, spin_now > 0 ? "now a right spin" : "now a left spin");
             }
             if (spin_now != 0) last_spin = spin_now;
-            // Alpha maxima (d alpha/dt from + to -): the amplitude settles into a limit cycle.
+            // Alpha's extrema (d alpha/dt changing sign). A limit cycle is a sustained oscillation:
+            // three successive cycles (maximum to maximum) whose peak-to-trough amplitudes are at
+            // least kMinAmplitude and agree to kAmplitudeAgreement, so that an oscillation decaying
+            // to an equilibrium (or growing away) does not count. 0.5 deg is far above the
+            // integration error and below the smallest oscillation the thesis's figures show.
+            constexpr double kMinAmplitude = 0.5, kAmplitudeAgreement = 0.02;
             State db;
             rhs(xb, db, tb);
-            if (last_dalpha > 0 && db[model::kAlphaDeg] <= 0) {
-                const double tm = locate(dense, ta, tb, [&](const State& s) {
+            const bool is_max = last_dalpha > 0 && db[model::kAlphaDeg] <= 0;
+            const bool is_min = last_dalpha < 0 && db[model::kAlphaDeg] >= 0;
+            if (is_max || is_min) {
+                const double te = locate(dense, ta, tb, [&](const State& s) {
                     State d;
                     rhs(s, d, 0.0);
-                    return d[model::kAlphaDeg] <= 0;
+                    return is_max ? d[model::kAlphaDeg] <= 0 : d[model::kAlphaDeg] >= 0;
                 });
                 State xm;
-                dense.calc_state(tm, xm);
-                alpha_maxima.push_back(xm[model::kAlphaDeg]);
-                const std::size_t n = alpha_maxima.size();
-                if (!limit_cycle_reported && n >= 3) {
-                    const double a = alpha_maxima[n - 3], b = alpha_maxima[n - 2], c = alpha_maxima[n - 1];
-                    const double spread = std::max({a, b, c}) - std::min({a, b, c});
-                    if (spread <= 0.01 * std::abs(c) && spread > 1e-6) {
-                        add_event("limit_cycle", tm, xm, "three successive alpha maxima within 1 %");
-                        limit_cycle_reported = true;
+                dense.calc_state(te, xm);
+                const double a = xm[model::kAlphaDeg];
+                if (is_min) {
+                    min_since = std::isnan(min_since) ? a : std::min(min_since, a);
+                } else {
+                    if (!std::isnan(last_max) && !std::isnan(min_since)) {
+                        amplitudes.push_back(0.5 * (last_max + a) - min_since);
+                        periods.push_back(te - last_max_t);
+                    }
+                    last_max = a;
+                    last_max_t = te;
+                    min_since = NAN;
+                    const std::size_t n = amplitudes.size();
+                    if (!limit_cycle_reported && n >= 3) {
+                        const double lo = std::min({amplitudes[n - 3], amplitudes[n - 2], amplitudes[n - 1]});
+                        const double hi = std::max({amplitudes[n - 3], amplitudes[n - 2], amplitudes[n - 1]});
+                        if (lo >= kMinAmplitude && hi - lo <= kAmplitudeAgreement * hi) {
+                            char buf[160];
+                            std::snprintf(buf, sizeof buf,
+                                          "sustained oscillation: three successive alpha cycles of amplitude %.3g deg "
+                                          "(peak to trough, agreeing to 2 %%), period %.3g s",
+                                          amplitudes[n - 1], periods[n - 1]);
+                            add_event("limit_cycle", te, xm, buf);
+                            limit_cycle_reported = true;
+                        }
                     }
                 }
             }
@@ -287,7 +344,16 @@ SimulationResult simulate(const SimulationSpec& spec) {
             t = t_end;
         }
     }
-    add_event("end", t, x, out.completed ? "" : "stopped at the domain exit");
+    if (above) out.extrapolated_time += t - above_since;
+    std::string end_note = out.completed ? "" : "stopped at the domain exit";
+    if (out.extrapolated_steps > 0) {
+        char buf[192];
+        std::snprintf(buf, sizeof buf, "%s%ld steps (%.4g s) above alpha 90 deg, the fits extrapolated beyond their data",
+                      end_note.empty() ? "" : "; ", out.extrapolated_steps, out.extrapolated_time);
+        end_note += buf;
+    }
+    for (const auto& xo : out.x) out.alpha_max = std::max(out.alpha_max, xo[model::kAlphaDeg]);
+    add_event("end", t, x, end_note);
     return out;
 }
 

@@ -12,13 +12,19 @@
 //   "duration": 60, "output_step": 0.1,
 //   "tolerance": {"absolute": 1e-9, "relative": 1e-9},             optional
 //   "recovery": {"alpha_below_deg": 30, "yaw_rate_below": 0.5, "hold_s": 2}   optional
+//   "alpha_extrapolation_deg": 5     optional (default 0, at most 90): the run may go up to alpha
+//                                    90 + this, the fits extrapolated beyond their data
 // }
 // Events (events.json): "control" (a schedule step), "recovery" (the start of the first stretch
 // of at least hold_s with alpha below alpha_below_deg and |r| below yaw_rate_below),
 // "spin_direction_change" (a spin - alpha above 45 deg, |r| above 0.5 rad/s - the other way from
-// the last one), "limit_cycle" (three
-// successive alpha maxima within 1 % of each other: the amplitude has settled), "domain_exit"
-// (the run stops: alpha leaves [-20, 90] deg, |theta| reaches 89.999 deg or V leaves [1, 10,000] ft/s), "end".
+// the last one), "limit_cycle" (a sustained oscillation: three successive alpha cycles, each
+// from a maximum to the next, with peak-to-trough amplitudes of at least 0.5 deg that agree to
+// 2 %; a decaying or growing oscillation never fires it), "extrapolation_start" and
+// "extrapolation_end" (alpha goes above 90 deg, where the fits have no data, and comes back;
+// only with alpha_extrapolation_deg > 0), "domain_exit" (the run stops: alpha leaves
+// [-20, 90 + alpha_extrapolation_deg] deg, |theta| reaches 89.999 deg or V leaves [1, 10,000]
+// ft/s), "end" (its note gives the steps and time spent above alpha 90 deg, if any).
 #include <filesystem>
 #include <nlohmann/json_fwd.hpp>
 #include <string>
@@ -55,6 +61,7 @@ struct SimulationSpec {
     double duration = 0.0, output_step = 0.1;
     double abs_tolerance = 1e-9, rel_tolerance = 1e-9;
     RecoveryDefinition recovery;
+    double alpha_extrapolation_deg = 0.0;  // how far above alpha 90 deg the run may go
 };
 
 struct SimulationEvent {
@@ -71,6 +78,9 @@ struct SimulationResult {
     std::vector<SimulationEvent> events;
     long steps = 0;                        // accepted integrator steps
     bool completed = true;                 // false when the run left the domain
+    long extrapolated_steps = 0;           // accepted steps ending above alpha 90 deg (fits extrapolated)
+    double extrapolated_time = 0.0;        // time spent above alpha 90 deg (s)
+    double alpha_max = 0.0;                // the largest alpha on the output grid (deg)
 };
 
 SimulationSpec parse_simulation(const nlohmann::json& doc, const std::string& source);
