@@ -49,10 +49,22 @@ TEST_CASE("thesis claims: measured against the thesis, as golden/thesis_claims.j
             INFO(c.id << " " << k.measure);
             std::cout << "[golden] " << std::left << std::setw(48) << k.measure << std::right << std::setw(10) << k.thesis
                       << std::setw(12) << k.measured << std::setw(9) << k.tolerance << "  " << k.status << "\n";
+            for (const auto& a : k.alternatives) {
+                std::cout << "[golden]   alternative: " << a.reading << ": " << a.measured << " (" << a.status << ")\n";
+                // A measured alternative must still give the value the file records.
+                if (!a.measure.empty()) {
+                    INFO("alternative " << a.measure);
+                    if (std::isfinite(a.recorded))
+                        CHECK(std::abs(a.measured - a.recorded) <= kRecordAgreement * std::max(1e-3, std::abs(a.recorded)));
+                    else
+                        CHECK_FALSE(std::isfinite(a.measured));
+                }
+            }
             if (k.expect == "discrepant") {
                 CHECK(k.status == "discrepant");
                 REQUIRE(std::isfinite(k.recorded));
                 CHECK_FALSE(k.cause.empty());
+                CHECK_FALSE(k.alternatives.empty());  // a discrepancy shows the other readings tried
                 CHECK(std::abs(k.measured - k.recorded) <= kRecordAgreement * std::max(1e-3, std::abs(k.recorded)));
             } else if (k.expect == "reproduced") {
                 CHECK(k.status == "reproduced");

@@ -49,6 +49,7 @@ std::vector<ClaimResult> evaluate_claims(const json& claims, bool tolerate_failu
         cr.statement = c.at("statement");
         cr.where = c.value("where", "");
         cr.pending = c.value("pending", "");
+        cr.notes = c.value("notes", "");
         for (const auto& r : c.value("runs", json::array())) cr.runs.push_back(r);
         int worst = -1;
         for (const auto& k : c.at("checks")) {
@@ -86,10 +87,35 @@ std::vector<ClaimResult> evaluate_claims(const json& claims, bool tolerate_failu
                     r.cause = std::string("the REAL-literal run failed: ") + e.what();
                 }
             }
-            const double dev = std::abs(r.measured - r.thesis);
-            r.status = !std::isfinite(r.measured) || !(dev <= r.tolerance) ? "discrepant"
-                       : dev <= 0.5 * r.precision                          ? "reproduced"
-                                                                           : "reproduced-within-tolerance";
+            auto status_of = [&](double value) {
+                const double dev = std::abs(value - r.thesis);
+                return !std::isfinite(value) || !(dev <= r.tolerance) ? "discrepant"
+                       : dev <= 0.5 * r.precision                     ? "reproduced"
+                                                                      : "reproduced-within-tolerance";
+            };
+            r.status = status_of(r.measured);
+            for (const auto& a : k.value("alternatives_tried", json::array())) {
+                AlternativeResult ar;
+                ar.reading = a.at("reading");
+                ar.measure = a.value("measure", "");
+                ar.note = a.value("note", "");
+                if (a.contains("measured") && a["measured"].is_number()) ar.recorded = a["measured"];
+                ar.measured = ar.recorded;
+                if (!ar.measure.empty()) {
+                    const auto am = measures.find(ar.measure);
+                    if (am == measures.end())
+                        throw std::runtime_error("golden/thesis_claims.json: " + cr.id + ": no measurement named '" + ar.measure + "'");
+                    try {
+                        ar.measured = am->second();
+                    } catch (const std::exception& e) {
+                        if (!tolerate_failures) throw;
+                        ar.measured = std::numeric_limits<double>::quiet_NaN();
+                        ar.note = std::string("the run failed: ") + e.what();
+                    }
+                }
+                ar.status = a.value("context", false) ? "context" : status_of(ar.measured);
+                r.alternatives.push_back(std::move(ar));
+            }
             worst = std::max(worst, rank(r.status));
             cr.checks.push_back(std::move(r));
         }

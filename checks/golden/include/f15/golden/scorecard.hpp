@@ -8,16 +8,26 @@
 
 namespace f15::golden {
 
+// Another reading of the thesis's experiment tried for a check (golden/thesis_claims.json
+// "alternatives_tried"): its value and the status it would give against the same thesis value
+// and tolerance. With a measure, the value is measured afresh; else the recorded one is shown.
+struct AlternativeResult {
+    std::string reading, measure, note, status;
+    double recorded = std::numeric_limits<double>::quiet_NaN();
+    double measured = std::numeric_limits<double>::quiet_NaN();
+};
+
 struct CheckResult {
     std::string measure, quantity, expect, status, tolerance_reason, cause;
     double thesis = 0.0, precision = 0.0;
     double tolerance = 0.0;  // as used: the file's, plus the REAL-literal change where asked
     double measured = std::numeric_limits<double>::quiet_NaN();
     double recorded = std::numeric_limits<double>::quiet_NaN();  // the file's "measured", if any
+    std::vector<AlternativeResult> alternatives;
 };
 
 struct ClaimResult {
-    std::string id, statement, where, pending;
+    std::string id, statement, where, pending, notes;
     std::vector<std::string> runs;
     std::vector<CheckResult> checks;
     std::string status;  // the worst of its checks', or "pending"
