@@ -77,18 +77,40 @@ model::StateVector spin_at(double lambda, const model::ModelVariant* v = nullptr
     return equilibrium_at(thesis_run("spin_elevator"), lambda,
                           [](const engine::BranchPoint& p) { return p.u[0] > 60; }, v);
 }
-// The eigenvalue with the largest real part (Im >= 0) at the spin at elevator 0 (claim E5).
-std::complex<double> e5_eigenvalue(const model::ModelVariant* v) {
-    const auto u = spin_at(0.0, v);
+// The eigenvalue with the largest real part (Im >= 0) at the spin at elevator 0 (claim E5), or
+// at another elevator (E5's alternative readings).
+std::complex<double> e5_eigenvalue(const model::ModelVariant* v, double elevator = 0.0) {
+    const auto u = spin_at(elevator, v);
     const model::FastModel m(v ? *v : model::ModelVariant{});
     model::Jacobians jac;
     model::ParamVector p = thesis_run("spin_elevator").start_params;
-    p[model::kElevatorDeg] = 0.0;
+    p[model::kElevatorDeg] = elevator;
     m.rhs_and_jacobians(u, p, jac);
     const auto ev = engine::stability_of(jac.states).eigenvalues;
     for (const auto& l : ev)
         if (l.imag() >= 0) return l;
     return ev.front();
+}
+// E5's alternative readings: the elevator near 0 where the real part equals the printed 0.10683
+// (bisection on [-1, 1], where it rises with the elevator), and the largest real part along the
+// unstable spin branch above the Hopf point at -15.78 deg (0.02 deg grid to +15 deg, the
+// elevator limit) with the elevator where it is found.
+double e5_elevator_at_real(double re) {
+    double lo = -1.0, hi = 1.0;
+    if (!(e5_eigenvalue(nullptr, lo).real() < re && e5_eigenvalue(nullptr, hi).real() > re)) return kNaN;
+    for (int i = 0; i < 40; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (e5_eigenvalue(nullptr, mid).real() < re ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+std::pair<double, double> e5_max_real_on_branch() {
+    double best = -1e9, at = kNaN;
+    for (double e = -15.7; e <= 15.0 + 1e-9; e += 0.02) {
+        const double re = e5_eigenvalue(nullptr, e).real();
+        if (re > best) { best = re; at = e; }
+    }
+    return {best, at};
 }
 const model::ModelVariant& real_literals() {
     static const model::ModelVariant v = model::variant_by_name("mcdonnell_1990_real_literals");
@@ -201,6 +223,62 @@ double first_parameter_at(const std::string& curve_run, double b) {
     return kNaN;
 }
 
+// Other definitions of "recovered" on a simulation's output grid (claims S2, A6), for the spread
+// the thesis's words allow: the last time alpha is above a spin alpha (NaN if it ends there), and
+// the time after which alpha stays within `band` deg of the range it keeps over the last
+// `tail` seconds (the settled state, wing rock included).
+double last_time_alpha_above(const aircraft::SimulationResult& r, double alpha_deg) {
+    double last = kNaN;
+    for (std::size_t i = 0; i < r.t.size(); ++i)
+        if (r.x[i][model::kAlphaDeg] > alpha_deg) last = r.t[i];
+    return !r.t.empty() && r.x.back()[model::kAlphaDeg] > alpha_deg ? kNaN : last;
+}
+double settle_time(const aircraft::SimulationResult& r, double band, double tail) {
+    if (r.t.empty()) return kNaN;
+    double lo = 1e9, hi = -1e9;
+    for (std::size_t i = 0; i < r.t.size(); ++i)
+        if (r.t[i] >= r.t.back() - tail) {
+            lo = std::min(lo, r.x[i][model::kAlphaDeg]);
+            hi = std::max(hi, r.x[i][model::kAlphaDeg]);
+        }
+    double last = 0.0;
+    for (std::size_t i = 0; i < r.t.size(); ++i)
+        if (r.x[i][model::kAlphaDeg] < lo - band || r.x[i][model::kAlphaDeg] > hi + band) last = r.t[i];
+    return last;
+}
+
+// The same event definition as the simulation's "recovery" (alpha below a_below and |r| below
+// r_below, held for hold_s) with other thresholds, on the output grid (resolution output_step).
+double recovery_on_grid(const aircraft::SimulationResult& r, double a_below, double r_below, double hold_s) {
+    double since = kNaN;
+    for (std::size_t i = 0; i < r.t.size(); ++i) {
+        const bool ok = r.x[i][model::kAlphaDeg] < a_below && std::abs(r.x[i][model::kYawRate]) < r_below;
+        if (!ok) since = kNaN;
+        else if (std::isnan(since)) since = r.t[i];
+        if (ok && r.t[i] - since >= hold_s) return since;
+    }
+    return kNaN;
+}
+// The width of the stable spin (alpha 60-90 deg) on a rudder sweep: 0 when no point of it is
+// stable, else the extent between its bounding bifurcations.
+double stable_rudder_width(const std::string& run) {
+    double stable = 0;
+    for (const auto& p : all_points(thesis_run(run))) stable += p.stability.unstable == 0 && p.u[0] >= 60 && p.u[0] <= 90;
+    return stable == 0 ? 0.0 : stable_stretch(run, 60, 90).width();
+}
+double hopf_count(const std::string& run, double alpha_lo, double alpha_hi) {
+    return double(specials(thesis_run(run), PointType::HB, [&](const SpecialPoint& s) { return alpha(s) >= alpha_lo && alpha(s) <= alpha_hi; }).size());
+}
+double hopf_on_side(const std::string& run, int side) {
+    return double(!specials(thesis_run(run), PointType::HB, [&](const SpecialPoint& s) { return side * s.lambda > 0; }).empty());
+}
+double max_q_nose_up(const std::string& run) {
+    double q = -1e9;
+    for (const auto& p : all_points(thesis_run(run)))
+        if (p.lambda > 0) q = std::max(q, p.u[model::kPitchRate]);
+    return q;
+}
+
 double max_parameter(const std::string& run) {
     double m = -1e9;
     for (const auto& p : all_points(thesis_run(run))) m = std::max(m, p.lambda);
@@ -213,7 +291,8 @@ bool needs_cycle_families(const std::string& measure) {
     static const std::set<std::string> names = {
         "E1.hopf_lyapunov_sign",               "E1.wing_rock_cycles_stable",
         "E4.lower_cycles_stable_then_unstable",
-        "E4.upper_cycles_stable_then_unstable", "E6.left_spin_cycles_stable",
+        "E4.upper_cycles_stable_then_unstable", "E4.stable_spin_upper@cycle_fold",
+        "E4.upper_hopf_lyapunov_sign@cycles_at_figure_resolution", "E6.left_spin_cycles_stable",
         "V5.oscillatory_spin_past_hopf_8p3klbf", "V5.oscillatory_spin_past_hopf_29p2klbf"};
     return names.count(measure) > 0;
 }
@@ -233,12 +312,36 @@ const std::map<std::string, std::function<double()>>& claim_measurements() {
         {"E3.spin_alpha_max", [] { return alpha_extent("spin_elevator", true); }},
         {"E4.stable_spin_lower", [] { return stable_stretch("spin_elevator", 60, 90).lo; }},
         {"E4.stable_spin_upper", [] { return stable_stretch("spin_elevator", 60, 90).hi; }},
+        {"E4.stable_spin_upper@cycle_fold", [] {
+             // The fold of cycles with the largest elevator on the family from the upper Hopf
+             // point: where the stable oscillatory spin born there ends.
+             double e = kNaN;
+             for (const auto& sp : thesis_cycles("spin_cycles_upper").family.special)
+                 if (sp.type == engine::CyclePointType::LPC && !(sp.orbit.lambda <= e)) e = sp.orbit.lambda;
+             return e;
+         }},
+        {"E4.upper_hopf_lyapunov_sign@cycles_at_figure_resolution", [] {
+             // -1 when the family from the upper Hopf point has stable orbits within 0.2 deg of it
+             // (E4's figure-reading tolerance), as a supercritical point would; else +1.
+             const auto& r = thesis_cycles("spin_cycles_upper");
+             for (const auto& o : r.family.orbits)
+                 if (std::abs(o.lambda - r.hopf.lambda) <= 0.2 && o.stability.stable()) return -1.0;
+             return 1.0;
+         }},
+        {"A3.left_spin_stable_left_engine_klbf@fold_end", [] { return stable_stretch("left_spin_thrust_left", 60, 90).hi; }},
+        {"A3.left_spin_stable_left_engine_klbf@hopf_end", [] { return stable_stretch("left_spin_thrust_left", 60, 90).lo; }},
+        {"E2.mid_branch_alpha@max", [] { return alpha_extent("mid_alpha_elevator_32", true); }},
+        {"E2.mid_branch_alpha@elevator_-19.14", [] { return component_at("mid_alpha_elevator_32", -19.14, 0); }},
         {"E4.lower_hopf_lyapunov_sign", [] { return sign(hopf("spin_elevator", 75, 90).lyapunov1); }},
         {"E4.upper_hopf_lyapunov_sign", [] { return sign(hopf("spin_elevator", 60, 72).lyapunov1); }},
         {"E4.lower_cycles_stable_then_unstable", [] { return stable_near_hopf_then_unstable("spin_cycles_lower", 0.2); }},
         {"E4.upper_cycles_stable_then_unstable", [] { return stable_near_hopf_then_unstable("spin_cycles_upper", 0.2); }},
         {"E5.eigenvalue_real", [] { return e5_eigenvalue(nullptr).real(); }},
         {"E5.eigenvalue_real@real_literals", [] { return e5_eigenvalue(&real_literals()).real(); }},
+        {"E5.elevator_at_thesis_real", [] { return e5_elevator_at_real(0.10683); }},
+        {"E5.max_real_on_unstable_branch", [] { return e5_max_real_on_branch().first; }},
+        {"E5.elevator_of_max_real", [] { return e5_max_real_on_branch().second; }},
+        {"E5.eigenvalue_real@elevator_0.2", [] { return e5_eigenvalue(nullptr, 0.2).real(); }},
         {"E5.eigenvalue_imag", [] { return e5_eigenvalue(nullptr).imag(); }},
         {"E5.eigenvalue_imag@real_literals", [] { return e5_eigenvalue(&real_literals()).imag(); }},
         {"E6.left_spin_hopf_elevator", [] { return hopf("left_spin_elevator", 60, 90).lambda; }},
@@ -262,8 +365,13 @@ const std::map<std::string, std::function<double()>>& claim_measurements() {
         // Old versus new Cmq.
         {"C1.old_cmq_low_alpha_hopf_count", [] { return low_alpha_hopf_count("low_alpha_elevator_old_cmq"); }},
         {"C1.new_cmq_low_alpha_hopf_count", [] { return low_alpha_hopf_count("low_alpha_elevator"); }},
-        {"C2.new_cmq_stable_rudder_width", [] { return stable_stretch("spin_rudder", 60, 90).width(); }},
-        {"C2.old_cmq_stable_rudder_width", [] { return stable_stretch("spin_rudder_old_cmq", 60, 90).width(); }},
+        {"C2.new_cmq_stable_rudder_width", [] { return stable_rudder_width("spin_rudder_full_elevator"); }},
+        {"C2.old_cmq_stable_rudder_width", [] { return stable_rudder_width("spin_rudder_full_elevator_old_cmq"); }},
+        {"C2.new_cmq_hopf_points", [] { return hopf_count("spin_rudder_full_elevator", 60, 90); }},
+        {"C2.old_cmq_hopf_points", [] { return hopf_count("spin_rudder_full_elevator_old_cmq", 60, 90); }},
+        {"C2.new_cmq_stable_rudder_width@elevator_-25", [] { return stable_rudder_width("spin_rudder"); }},
+        {"C2.old_cmq_stable_rudder_width@elevator_-25", [] { return stable_rudder_width("spin_rudder_old_cmq"); }},
+        {"C2.new_cmq_hopf_points@elevator_-25", [] { return hopf_count("spin_rudder", 60, 90); }},
         {"C3.new_cmq_less_negative_over_stable_spin_alphas", [] {
              const double lo = hopf("spin_elevator", 60, 72).u[0], hi = hopf("spin_elevator", 75, 90).u[0];
              for (double a = lo; a <= hi; a += 0.1) {
@@ -349,15 +457,23 @@ const std::map<std::string, std::function<double()>>& claim_measurements() {
         // Thrust vectoring.
         {"V1.alpha_change_nose_down_20deg", [] { return component_at("spin_pitch_vector_8p3", -20, 0) - component_at("spin_pitch_vector_8p3", 0, 0); }},
         {"V1.alpha_rises_nose_up", [] { return double(component_at("spin_pitch_vector_8p3", 20, 0) > component_at("spin_pitch_vector_8p3", 0, 0)); }},
-        {"V1.nose_down_hopf_at_8p3klbf", [] {
-             return double(!specials(thesis_run("spin_pitch_vector_8p3"), PointType::HB, [](const SpecialPoint& s) { return s.lambda < 0; }).empty());
+        // Pitch vectoring over +-45 deg (the _wide runs; the thesis's range is not printed), and
+        // within the F-15 S/MTD nozzles' +-20 deg travel (@travel_20) as the alternative reading.
+        {"V1.nose_down_hopf_at_8p3klbf", [] { return hopf_on_side("spin_pitch_vector_8p3_wide", -1); }},
+        {"V1.nose_down_hopf_at_8p3klbf@travel_20", [] { return hopf_on_side("spin_pitch_vector_8p3", -1); }},
+        {"V1.nose_down_hopf_vector_8p3klbf", [] {
+             const auto h = specials(thesis_run("spin_pitch_vector_8p3_wide"), PointType::HB, [](const SpecialPoint& s) { return s.lambda < 0; });
+             return h.empty() ? kNaN : h.front().lambda;
          }},
+        {"V1.nose_down_hopf_vector_29p2klbf", [] {
+             const auto h = specials(thesis_run("spin_pitch_vector_29p2_wide"), PointType::HB, [](const SpecialPoint& s) { return s.lambda < 0; });
+             return h.empty() ? kNaN : h.front().lambda;
+         }},
+        {"V1.nose_up_hopf_at_29p2klbf@travel_20", [] { return hopf_on_side("spin_pitch_vector_29p2", +1); }},
         {"V1.nose_down_hopf_at_29p2klbf", [] {
              return double(!specials(thesis_run("spin_pitch_vector_29p2"), PointType::HB, [](const SpecialPoint& s) { return s.lambda < 0; }).empty());
          }},
-        {"V1.nose_up_hopf_at_29p2klbf", [] {
-             return double(!specials(thesis_run("spin_pitch_vector_29p2"), PointType::HB, [](const SpecialPoint& s) { return s.lambda > 0; }).empty());
-         }},
+        {"V1.nose_up_hopf_at_29p2klbf", [] { return hopf_on_side("spin_pitch_vector_29p2_wide", +1); }},
         {"V2.p_positive_q_negative", [] {
              for (const char* run : {"spin_pitch_vector_8p3", "spin_pitch_vector_29p2"})
                  for (const auto& p : all_points(thesis_run(run)))
@@ -367,12 +483,10 @@ const std::map<std::string, std::function<double()>>& claim_measurements() {
         {"V2.nose_down_q_more_negative", [] {
              return double(component_at("spin_pitch_vector_8p3", -20, 3) < component_at("spin_pitch_vector_8p3", 0, 3));
          }},
-        {"V2.max_q_nose_up_29p2klbf", [] {
-             double q = -1e9;
-             for (const auto& p : all_points(thesis_run("spin_pitch_vector_29p2")))
-                 if (p.lambda > 0) q = std::max(q, p.u[model::kPitchRate]);
-             return q;
-         }},
+        {"V2.max_q_nose_up_29p2klbf", [] { return max_q_nose_up("spin_pitch_vector_29p2_wide"); }},
+        {"V2.max_q_nose_up_29p2klbf@travel_20", [] { return max_q_nose_up("spin_pitch_vector_29p2"); }},
+        {"V2.q_positive_nose_up_29p2klbf", [] { return double(max_q_nose_up("spin_pitch_vector_29p2_wide") > 0); }},
+        {"V2.q_positive_nose_up_29p2klbf@travel_20", [] { return double(max_q_nose_up("spin_pitch_vector_29p2") > 0); }},
         {"V4.low_alpha_fold_yaw_vector", [] {
              const auto lp = specials(thesis_run("low_alpha_yaw_vector"), PointType::LP,
                                       [](const SpecialPoint& s) { return alpha(s) < 25 && s.lambda > 0; });
@@ -397,8 +511,43 @@ const std::map<std::string, std::function<double()>>& claim_measurements() {
          }},
         {"S2.antispin_rudder_recovery_s", [] { return finite_or_nan(event_time(thesis_simulation("spin_rudder_antispin"), "recovery")); }},
         {"S2.prospin_rudder_recovers", [] { return double(std::isfinite(event_time(thesis_simulation("spin_rudder_prospin"), "recovery"))); }},
+        {"S2.prospin_rudder_recovery_s", [] { return finite_or_nan(event_time(thesis_simulation("spin_rudder_prospin"), "recovery")); }},
+        {"S2.prospin_rudder_recovers@alpha_stop_90", [] {
+             // The run as it was before: stopped where alpha first reaches 90 deg (domain_exit).
+             const auto& r = thesis_simulation("spin_rudder_prospin");
+             const double t90 = event_time(r, "extrapolation_start");
+             return double(std::isfinite(event_time(r, "recovery")) && !(t90 < event_time(r, "recovery")));
+         }},
+        {"S2.prospin_rudder_extrapolated_s", [] {
+             const auto& r = thesis_simulation("spin_rudder_prospin");
+             return r.extrapolated_time;
+         }},
+        {"S2.prospin_rudder_recovery_s@last_alpha_above_60", [] { return last_time_alpha_above(thesis_simulation("spin_rudder_prospin"), 60); }},
+        {"S2.prospin_rudder_recovery_s@settled_2deg", [] { return settle_time(thesis_simulation("spin_rudder_prospin"), 2.0, 10.0); }},
+        {"S2.antispin_recovery_s@r_below_0.3", [] { return recovery_on_grid(thesis_simulation("spin_rudder_antispin"), 30, 0.3, 2); }},
+        {"S2.antispin_recovery_s@alpha_below_35_hold_5", [] { return recovery_on_grid(thesis_simulation("spin_rudder_antispin"), 35, 0.5, 5); }},
+        {"A6.right_engine_25klbf_recovery_s@r_below_0.3", [] { return recovery_on_grid(thesis_simulation("spin_right_engine_25"), 30, 0.3, 2); }},
+        {"A6.right_engine_25klbf_recovery_s@alpha_below_35_hold_5", [] { return recovery_on_grid(thesis_simulation("spin_right_engine_25"), 35, 0.5, 5); }},
+        // Other definitions of "recovers to wing rock" (S2, A6): alpha's last excursion above a
+        // spin alpha (60 deg: the spin branch lies at 64-84 deg; 45 deg: the event's spin test),
+        // and the settled state (alpha within 1 or 2 deg of the range it keeps over the last 10 s).
+        {"S2.antispin_recovery_s@last_alpha_above_60", [] { return last_time_alpha_above(thesis_simulation("spin_rudder_antispin"), 60); }},
+        {"S2.antispin_recovery_s@last_alpha_above_45", [] { return last_time_alpha_above(thesis_simulation("spin_rudder_antispin"), 45); }},
+        {"S2.antispin_recovery_s@settled_1deg", [] { return settle_time(thesis_simulation("spin_rudder_antispin"), 1.0, 10.0); }},
+        {"S2.antispin_recovery_s@settled_2deg", [] { return settle_time(thesis_simulation("spin_rudder_antispin"), 2.0, 10.0); }},
+        {"A6.right_engine_25klbf_recovery_s@last_alpha_above_60", [] { return last_time_alpha_above(thesis_simulation("spin_right_engine_25"), 60); }},
+        {"A6.right_engine_25klbf_recovery_s@last_alpha_above_45", [] { return last_time_alpha_above(thesis_simulation("spin_right_engine_25"), 45); }},
+        {"A6.right_engine_25klbf_recovery_s@settled_1deg", [] { return settle_time(thesis_simulation("spin_right_engine_25"), 1.0, 10.0); }},
+        {"A6.right_engine_25klbf_recovery_s@settled_2deg", [] { return settle_time(thesis_simulation("spin_right_engine_25"), 2.0, 10.0); }},
         {"S3.aileron_with_spin_raises_alpha", [] { return double(mean_over(thesis_simulation("spin_aileron_with"), 0, 20, 40) > kTableOneAlpha); }},
         {"S3.aileron_against_spin_lowers_alpha", [] { return double(mean_over(thesis_simulation("spin_aileron_against"), 0, 20, 40) < kTableOneAlpha); }},
+        // The opposite sign reading: the thesis's "with the spin" run is the model's -20 deg.
+        {"S3.aileron_with_spin_raises_alpha@opposite_sign", [] { return double(mean_over(thesis_simulation("spin_aileron_against"), 0, 20, 40) > kTableOneAlpha); }},
+        {"S3.aileron_against_spin_lowers_alpha@opposite_sign", [] { return double(mean_over(thesis_simulation("spin_aileron_with"), 0, 20, 40) < kTableOneAlpha); }},
+        {"S3.mean_alpha_20_40s_aileron_plus_20", [] { return mean_over(thesis_simulation("spin_aileron_with"), 0, 20, 40); }},
+        {"S3.mean_alpha_20_40s_aileron_minus_20", [] { return mean_over(thesis_simulation("spin_aileron_against"), 0, 20, 40); }},
+        {"S3.mean_p_20_40s_aileron_plus_20", [] { return mean_over(thesis_simulation("spin_aileron_with"), model::kRollRate, 20, 40); }},
+        {"S3.mean_p_20_40s_aileron_minus_20", [] { return mean_over(thesis_simulation("spin_aileron_against"), model::kRollRate, 20, 40); }},
         {"S3.no_recovery_with_ailerons", [] {
              return double(!std::isfinite(event_time(thesis_simulation("spin_aileron_with"), "recovery")) &&
                            !std::isfinite(event_time(thesis_simulation("spin_aileron_against"), "recovery")));
@@ -406,8 +555,17 @@ const std::map<std::string, std::function<double()>>& claim_measurements() {
         {"T3.thrust_alone_stays_in_spin", [] { return double(!std::isfinite(event_time(thesis_simulation("spin_thrust_max"), "recovery"))); }},
         {"A6.right_engine_12klbf_no_recovery_within_60s", [] { return double(event_time(thesis_simulation("spin_right_engine_12"), "recovery") > 60); }},
         {"A6.right_engine_25klbf_recovery_s", [] { return finite_or_nan(event_time(thesis_simulation("spin_right_engine_25"), "recovery")); }},
-        {"V3.nose_up_alpha_near_90", [] { return mean_over(thesis_simulation("spin_pitch_vector_nose_up"), 0, 60, 120); }},
-        {"V3.nose_up_yaw_rate_stops", [] { return std::abs(mean_over(thesis_simulation("spin_pitch_vector_nose_up"), model::kYawRate, 60, 120)); }},
+        // Nose-up: the settled state (the last 100 s of 600; alpha moves by less than 0.01 deg
+        // there), and the 60-120 s window the thesis's 60 s figure suggests as the alternative.
+        {"V3.nose_up_alpha_near_90", [] { return mean_over(thesis_simulation("spin_pitch_vector_nose_up"), 0, 500, 600); }},
+        {"V3.nose_up_yaw_rate_stops", [] { return std::abs(mean_over(thesis_simulation("spin_pitch_vector_nose_up"), model::kYawRate, 500, 600)); }},
+        {"V3.nose_up_alpha_near_90@60_120s", [] { return mean_over(thesis_simulation("spin_pitch_vector_nose_up"), 0, 60, 120); }},
+        {"V3.nose_up_yaw_rate_stops@60_120s", [] { return std::abs(mean_over(thesis_simulation("spin_pitch_vector_nose_up"), model::kYawRate, 60, 120)); }},
+        {"V3.nose_up_alpha_max", [] {
+             double a = -1e9;
+             for (const auto& x : thesis_simulation("spin_pitch_vector_nose_up").x) a = std::max(a, x[model::kAlphaDeg]);
+             return a;
+         }},
         {"V3.nose_down_yaw_rate_rises", [] {
              return double(mean_over(thesis_simulation("spin_pitch_vector_nose_down"), model::kYawRate, 20, 60) > kTableOneYawRate);
          }},
