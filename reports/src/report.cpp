@@ -250,10 +250,17 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
                 if (i == 0)
                     h << "<td rowspan=\"" << c.checks.size() << "\" title=\"" << esc(c.statement) << "\"><b>" << c.id << "</b><br><span class=\"small\">"
                       << esc(c.where) << "</span></td>";
-                h << "<td>" << esc(k.quantity) << (k.cause.empty() ? "" : "<br><span class=\"small\">cause: " + esc(k.cause) + "</span>")
+                std::string tried;
+                for (const auto& a : k.alternatives)
+                    tried += "<li>" + esc(a.reading) + ": " + num(a.measured) + " (" + a.status + (a.measure.empty() ? ", recorded" : "") + ")" +
+                             (a.note.empty() ? "" : " &mdash; " + esc(a.note)) + "</li>";
+                if (!tried.empty()) tried = "<br><span class=\"small\">alternative readings tried:</span><ul class=\"small\">" + tried + "</ul>";
+                h << "<td>" << esc(k.quantity) << (k.cause.empty() ? "" : "<br><span class=\"small\">cause: " + esc(k.cause) + "</span>") << tried
                   << "</td><td class=\"num\">" << num(k.thesis) << "</td><td class=\"num\">" << num(k.measured) << "</td><td class=\"num\" title=\""
                   << esc(k.tolerance_reason) << "\">" << num(k.tolerance) << "</td><td>" << k.status << "</td><td>" << fig << "</td></tr>\n";
             }
+            if (!c.notes.empty())
+                h << "<tr><td></td><td colspan=\"6\" class=\"small\">" << c.id << " notes: " << esc(c.notes) << "</td></tr>\n";
         }
         h << "</table>\n";
 
@@ -285,8 +292,25 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
              "(Neimark-Sacker), BPC branch point of cycles. The trivial multiplier's distance from 1 measures the accuracy: the "
              "model's curve fits have kinks in |beta| and breakpoints in alpha, which collocation resolves only to first order "
              "there. Each family's orbits.json, special_points.json (with full profiles) and orbits.csv are in cycles/NAME/.</p>\n";
+        // Each old-Cmq family (old_cmq_X, Baumann's fit) right after the new model's family X, so
+        // that the two models' cycles are read side by side; one without a counterpart (the old
+        // model's low-alpha cycles: the new model has no Hopf point there) after wing_rock_cycles.
+        std::vector<std::string> cycle_order;
+        const std::string old_prefix = "old_cmq_";
+        auto counterpart = [&](const std::string& n) {
+            if (n.rfind(old_prefix, 0) != 0) return std::string();
+            const std::string m = n.substr(old_prefix.size());
+            return cycle_results.count(m) ? m : std::string(cycle_results.count("wing_rock_cycles") ? "wing_rock_cycles" : "");
+        };
         for (const auto& name : cycle_names) {
+            if (!counterpart(name).empty()) continue;
+            cycle_order.push_back(name);
+            for (const auto& other : cycle_names)
+                if (counterpart(other) == name) cycle_order.push_back(other);
+        }
+        for (const auto& name : cycle_order) {
             const auto& c = cycle_results.at(name);
+            const std::string twin = counterpart(name);
             std::vector<double> triv;
             for (const auto& o : c.family.orbits) triv.push_back(o.stability.trivial_error);
             std::sort(triv.begin(), triv.end());
@@ -297,7 +321,9 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
               << ". Trivial multiplier error: median " << num(triv.empty() ? NAN : triv[triv.size() / 2]) << ", worst "
               << num(triv.empty() ? NAN : triv.back()) << ". <a href=\"cycles/" << name << "/special_points.json\">special points</a>, <a href=\"cycles/"
               << name << "/orbits.json\">orbits</a>, drawn also on <a href=\"#fig-" << c.spec.start.run << "\">"
-              << esc(c.spec.start.run) << "</a></figcaption></figure>\n<table><tr><th>type</th><th>" << pname
+              << esc(c.spec.start.run) << "</a>"
+              << (twin.empty() ? "" : "; Baumann's old Cmq fit: compare the new model's <a href=\"#fig-cycles-" + twin + "\">" + esc(twin) + "</a> above")
+              << "</figcaption></figure>\n<table><tr><th>type</th><th>" << pname
               << "</th><th>period (s)</th><th>alpha min .. max</th><th>unstable before/after</th><th>largest |multiplier|</th><th>note</th></tr>\n";
             for (const auto& sp : c.family.special) {
                 const auto& o = sp.orbit;
