@@ -45,7 +45,8 @@ TEST_CASE("the Cn-delta-r correction moves the rudder runs and nothing else", "[
     f15::golden::set_model_edit({}, "");
     const auto moved = runs_moved(items);
     for (const auto& r : moved) std::cout << "[drift] cndr_corrected moves " << r << "\n";
-    CHECK(moved == std::set<std::string>{"spin_rudder", "spin_rudder_old_cmq", "spin_rudder_antispin", "spin_rudder_prospin"});
+    CHECK(moved == std::set<std::string>{"spin_rudder", "spin_rudder_old_cmq", "spin_rudder_full_elevator", "spin_rudder_full_elevator_old_cmq",
+                                         "spin_rudder_antispin", "spin_rudder_prospin"});
 }
 
 TEST_CASE("a literal's rejected candidate moves the claims it should", "[drift]") {

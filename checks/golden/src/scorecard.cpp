@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
@@ -35,6 +36,16 @@ json load_claims() {
 }
 
 namespace {
+// A measurement's value; where it throws and failures are tolerated, NaN with the error in `why`.
+double measure_or_nan(const std::function<double()>& measure, bool tolerate_failures, std::string& why) {
+    try {
+        return measure();
+    } catch (const std::exception& e) {
+        if (!tolerate_failures) throw;
+        why = std::string("the run failed: ") + e.what();
+        return std::numeric_limits<double>::quiet_NaN();
+    }
+}
 int rank(const std::string& status) {
     return status == "reproduced" ? 0 : status == "reproduced-within-tolerance" ? 1 : 2;
 }
@@ -70,13 +81,7 @@ std::vector<ClaimResult> evaluate_claims(const json& claims, bool tolerate_failu
                 cr.checks.push_back(std::move(r));
                 continue;
             }
-            try {
-                r.measured = it->second();
-            } catch (const std::exception& e) {
-                if (!tolerate_failures) throw;
-                r.measured = std::numeric_limits<double>::quiet_NaN();
-                r.cause = std::string("the run failed: ") + e.what();
-            }
+            r.measured = measure_or_nan(it->second, tolerate_failures, r.cause);
             if (k.value("tolerance_from", "") == "real_literals" && std::isfinite(r.measured)) {
                 const auto lit = measures.find(r.measure + "@real_literals");
                 if (lit == measures.end()) throw std::runtime_error("golden/thesis_claims.json: " + cr.id + ": no measurement '" + r.measure + "@real_literals'");
@@ -105,13 +110,12 @@ std::vector<ClaimResult> evaluate_claims(const json& claims, bool tolerate_failu
                     const auto am = measures.find(ar.measure);
                     if (am == measures.end())
                         throw std::runtime_error("golden/thesis_claims.json: " + cr.id + ": no measurement named '" + ar.measure + "'");
-                    try {
-                        ar.measured = am->second();
-                    } catch (const std::exception& e) {
-                        if (!tolerate_failures) throw;
-                        ar.measured = std::numeric_limits<double>::quiet_NaN();
-                        ar.note = std::string("the run failed: ") + e.what();
+                    if (skip_cycle_families && needs_cycle_families(ar.measure)) {
+                        ar.status = "skipped";
+                        r.alternatives.push_back(std::move(ar));
+                        continue;
                     }
+                    ar.measured = measure_or_nan(am->second, tolerate_failures, ar.note);
                 }
                 ar.status = a.value("context", false) ? "context" : status_of(ar.measured);
                 r.alternatives.push_back(std::move(ar));
