@@ -322,7 +322,10 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
               << num(triv.empty() ? NAN : triv.back()) << ". <a href=\"cycles/" << name << "/special_points.json\">special points</a>, <a href=\"cycles/"
               << name << "/orbits.json\">orbits</a>, drawn also on <a href=\"#fig-" << c.spec.start.run << "\">"
               << esc(c.spec.start.run) << "</a>"
-              << (twin.empty() ? "" : "; Baumann's old Cmq fit: compare the new model's <a href=\"#fig-cycles-" + twin + "\">" + esc(twin) + "</a> above")
+              << (twin.empty() ? ""
+                  : name == old_prefix + twin
+                      ? "; Baumann's old Cmq fit: compare the new model's <a href=\"#fig-cycles-" + twin + "\">" + esc(twin) + "</a> above"
+                      : "; Baumann's old Cmq fit: the new model has no such family (compare <a href=\"#fig-cycles-" + twin + "\">" + esc(twin) + "</a> above)")
               << "</figcaption></figure>\n<table><tr><th>type</th><th>" << pname
               << "</th><th>period (s)</th><th>alpha min .. max</th><th>unstable before/after</th><th>largest |multiplier|</th><th>note</th></tr>\n";
             for (const auto& sp : c.family.special) {

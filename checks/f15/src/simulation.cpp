@@ -296,7 +296,8 @@ SimulationResult simulate(const SimulationSpec& spec) {
             // three successive cycles (maximum to maximum) whose peak-to-trough amplitudes are at
             // least kMinAmplitude and agree to kAmplitudeAgreement, so that an oscillation decaying
             // to an equilibrium (or growing away) does not count. 0.5 deg is far above the
-            // integration error and below the smallest oscillation the thesis's figures show.
+            // integration error and small against the sustained oscillations these runs show (the
+            // wing rock after a recovery: 11-13 deg peak to trough).
             constexpr double kMinAmplitude = 0.5, kAmplitudeAgreement = 0.02;
             State db;
             rhs(xb, db, tb);
