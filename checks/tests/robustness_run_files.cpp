@@ -285,6 +285,7 @@ TEST_CASE("malformed simulation files are rejected with the field named, and not
         {"equilibrium field in a simulation", sim_file("\"parameter\": \"elevator\""), "schema", "parameter: unknown field"},
         {"bad tolerance", sim_file("\"tolerance\": {\"absolute\": 1}"), "schema", "tolerance.absolute: 1 is outside the allowed range [1e-14, 0.01]"},
         {"unknown recovery field", sim_file("\"recovery\": {\"beta\": 1}"), "schema", "recovery.beta: unknown field (allowed: alpha_below_deg, hold_s, yaw_rate_below)"},
+        {"extrapolation past alpha 180", sim_file("\"alpha_extrapolation_deg\": 100"), "schema", "alpha_extrapolation_deg: 100 is outside the allowed range [0, 90]"},
         {"start outside the model", sim_file("", R"("start": {"state": [10, 0, 0, 0, 0, 0, 0, 20], "params": [-19.14, 0, 0, 4, 4, 0, 0, 8]})"), "semantic", "start.state[7] (V/1000)"},
     };
     expect_rejected("simulate", cases);
