@@ -280,7 +280,10 @@ SimulationResult simulate(const SimulationSpec& spec) {
             }
             in_recovery = now;
             if (in_recovery && !recovery_reported && tb - recovery_since >= rec.hold_s) {
-                add_event("recovery", recovery_since, recovery_state, "recovery definition held for " + std::to_string(rec.hold_s) + " s");
+                char buf[160];
+                std::snprintf(buf, sizeof buf, "out of the spin: alpha below %g deg and |r| below %g rad/s from here, held for %g s",
+                              rec.alpha_below_deg, rec.yaw_rate_below, rec.hold_s);
+                add_event("recovery", recovery_since, recovery_state, buf);
                 recovery_reported = true;
             }
             // A spin (alpha above 45 deg, |r| above 0.5 rad/s) the other way from the last one.
