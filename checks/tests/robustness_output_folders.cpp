@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <spawn.h>
 #include <sys/wait.h>
+#include <set>
 #include <string>
 #include <thread>
 #include <unistd.h>
@@ -376,10 +377,15 @@ TEST_CASE("the memory a run asks for is bounded: refused at once, and an allocat
 }
 
 TEST_CASE("the thesis's runs lie inside the physical ranges, and beyond them only with the opt-in, flagged in the outputs", "[robustness]") {
+    // The two wide pitch-vectoring sweeps (V1, V2) go to +-45 deg, beyond the S/MTD nozzles' +-20,
+    // as far as the thesis's text needs: studies, opted in and flagged. Every other run is inside.
+    const std::set<std::string> studies = {"spin_pitch_vector_8p3_wide.json", "spin_pitch_vector_29p2_wide.json"};
     for (const auto& e : fs::directory_iterator(kRuns)) {
         INFO(e.path());
         const std::string kind = f15::aircraft::run_file_kind(e.path());
-        if (kind == "equilibrium") CHECK(f15::aircraft::read_run_file(e.path()).outside_physical_range.empty());
+        if (kind == "equilibrium" && studies.count(e.path().filename().string()))
+            CHECK(f15::aircraft::read_run_file(e.path()).outside_physical_range == std::vector<std::string>{"range[0]", "range[1]"});
+        else if (kind == "equilibrium") CHECK(f15::aircraft::read_run_file(e.path()).outside_physical_range.empty());
         if (kind == "periodic") CHECK(f15::aircraft::read_cycle_run_file(e.path()).outside_physical_range.empty());
         if (kind == "two_parameter") CHECK(f15::aircraft::read_curve_run_file(e.path()).outside_physical_range.empty());
     }
