@@ -198,11 +198,14 @@ TEST_CASE("the output-folder helper refuses folders it did not write and replace
         if (dead == 0) _exit(0);
         waitpid(dead, nullptr, 0);
         fs::create_directories(root / (".out.tmp-" + std::to_string(dead)) / "runs");
-        fs::create_directories(root / ("out.tmp-" + std::to_string(dead)));  // the earlier report's name
+        // The earlier report's staging name, laid out as a report; a user's folder of that name is kept.
+        fs::create_directories(root / ("out.tmp-" + std::to_string(dead)) / "figures");
+        fs::create_directories(root / ("out.tmp-" + std::to_string(dead)) / "runs");
+        fs::create_directories(root / ("out.tmp-" + std::to_string(dead + 1)) / "mine");
         fs::create_directories(root / (".out.tmp-" + std::to_string(getppid())));
         { f15::io::OutputFolder f(root / "out", "equilibrium"); write_outputs(f, "branch.json"); }
         CHECK(entries_starting(root, ".out.tmp-") == std::vector<std::string>{".out.tmp-" + std::to_string(getppid())});
-        CHECK(entries_starting(root, "out.tmp-").empty());
+        CHECK(entries_starting(root, "out.tmp-") == std::vector<std::string>{"out.tmp-" + std::to_string(dead + 1)});
     }
     fs::remove_all(root);
 }

@@ -69,6 +69,10 @@ void clear_stale(const fs::path& parent, const std::string& name) {
         const long pid = owner_pid(e.path().filename().string(), name);
         if (pid <= 0 || pid == ::getpid() || !e.is_directory(ec)) continue;
         if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;  // alive, or not ours to know
+        // An unhidden NAME.tmp-PID may be a user's folder: only one laid out as the report's
+        // earlier staging folders were (figures/ and runs/) is taken for the tool's.
+        const bool hidden = e.path().filename().string().front() == '.';
+        if (!hidden && !(fs::is_directory(e.path() / "figures", ec) && fs::is_directory(e.path() / "runs", ec))) continue;
         fs::remove_all(e.path(), ec);
     }
 }
