@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <set>
@@ -59,6 +60,27 @@ TEST_CASE("the validation report is complete, its links resolve, and its AUTO fi
         }
         CHECK(html.find("id=\"metadata\"") != std::string::npos);
         CHECK(html.find("</html>") != std::string::npos);
+    }
+    SECTION("each claim's cell has the colour of its worst check, and as many are red as are discrepant") {
+        const std::string html = slurp(report_dir() / "index.html");
+        const std::regex cell(R"re(class="(ok|tol|bad|pend)" data-claim-status="([a-z-]+)")re");
+        const std::map<std::string, std::string> colour = {
+            {"reproduced", "ok"}, {"reproduced-within-tolerance", "tol"}, {"discrepant", "bad"}};
+        int cells = 0, red = 0;
+        for (auto it = std::sregex_iterator(html.begin(), html.end(), cell); it != std::sregex_iterator(); ++it) {
+            ++cells;
+            const std::string cls = (*it)[1], status = (*it)[2];
+            INFO(status);
+            CHECK(cls == (colour.count(status) ? colour.at(status) : std::string("pend")));
+            red += cls == "bad";
+        }
+        int discrepant = 0, with_checks = 0;
+        for (const auto& c : f15::golden::evaluate_claims(f15::golden::load_claims())) {
+            with_checks += !c.checks.empty();
+            discrepant += c.status == "discrepant";
+        }
+        CHECK(cells == with_checks);
+        CHECK(red == discrepant);
     }
     SECTION("every link and figure of the report resolves, and every figure is SVG") {
         const std::string html = slurp(report_dir() / "index.html");

@@ -41,6 +41,10 @@ void run_gnuplot(const fs::path& script, const fs::path& svg_tmp, const fs::path
                                  ".log; is gnuplot installed? tools/install-deps.sh installs gnuplot-nox)");
     }
     fs::rename(svg_tmp, svg);
+    // An empty log says nothing: only a log with gnuplot's warnings is kept beside its script.
+    std::error_code ec;
+    const fs::path log = script.string() + ".log";
+    if (fs::file_size(log, ec) == 0 && !ec) fs::remove(log, ec);
 }
 
 std::string fmt(double x) {

@@ -249,8 +249,11 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
             for (std::size_t i = 0; i < c.checks.size(); ++i) {
                 const auto& k = c.checks[i];
                 h << "<tr class=\"" << status_class(k.status) << "\">";
+                // The claim's cell takes the claim's colour, the worst of its checks' (not the first's,
+                // which hid half the discrepant claims from a reader skimming colours).
                 if (i == 0)
-                    h << "<td rowspan=\"" << c.checks.size() << "\" title=\"" << esc(c.statement) << "\"><b>" << c.id << "</b><br><span class=\"small\">"
+                    h << "<td rowspan=\"" << c.checks.size() << "\" class=\"" << status_class(c.status) << "\" data-claim-status=\""
+                      << c.status << "\" title=\"" << esc(c.statement) << "\"><b>" << c.id << "</b><br><span class=\"small\">"
                       << esc(c.where) << "</span></td>";
                 std::string tried;
                 for (const auto& a : k.alternatives)

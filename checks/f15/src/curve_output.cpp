@@ -103,8 +103,10 @@ std::string curve_csv(const CurveRunResult& r) {
                 os << buf;
             }
             os << ',' << pts[i].unstable;
+            // A fold curve has no frequency or l1: empty, not 0 (which reads as a GH point).
+            const bool hopf = r.spec.start_type == engine::PointType::HB;
             for (double x : {pts[i].frequency, pts[i].lyapunov1}) {
-                if (std::isfinite(x)) {
+                if (hopf && std::isfinite(x)) {
                     std::snprintf(buf, sizeof buf, ",%.17g", x);
                     os << buf;
                 } else {
