@@ -411,7 +411,15 @@ double transversality(const Problem& p, const HopfStart& hb, const Matrix& A, co
         p.jacobians(hb.u + s * tangent.head(n), hb.lambda + s * tangent[n], ff, m, ffl);
         return m;
     };
-    const Eigen::MatrixXcd dA = ((jac_at(h) - jac_at(-h)) / (2.0 * h)).cast<std::complex<double>>();
+    // Across a breakpoint of the right-hand side (the F-15's |beta| kink, on which its symmetric
+    // Hopf points lie) the central difference would measure the jump: one-sided on the Hopf
+    // point's own piece instead.
+    const auto piece_at = [&](double s) { return p.smooth_piece(hb.u + s * tangent.head(n), hb.lambda + s * tangent[n]); };
+    const std::uint64_t own = piece_at(0.0);
+    const bool ahead = piece_at(h) == own, behind = piece_at(-h) == own;
+    const Matrix dA_real = ahead == behind ? Matrix((jac_at(h) - jac_at(-h)) / (2.0 * h))
+                                           : Matrix(ahead ? (jac_at(h) - fu) / h : (fu - jac_at(-h)) / h);
+    const Eigen::MatrixXcd dA = dA_real.cast<std::complex<double>>();
     Eigen::EigenSolver<Matrix> left(A.transpose());
     const std::complex<double> iw(0.0, hb.omega);
     int best = 0;
