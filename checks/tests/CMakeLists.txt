@@ -54,3 +54,10 @@ f15_add_checks(f15_report_tests report report_checks.cpp)
 # Drift against the pinned baselines (golden/baselines.json, written by f15check bless).
 set(F15_CHECK_LIBS f15_golden)
 f15_add_checks(f15_drift_tests drift drift_checks.cpp)
+# A drift test that cannot compare on this machine (another sine/cosine kernel than the one that
+# blessed the baselines) prints this line and is reported as skipped, not passed.
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${CMAKE_CURRENT_BINARY_DIR}/drift_skip.cmake")
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/drift_skip.cmake"
+  "foreach(t \"the unchanged model has no drift against golden/baselines.json\")\n"
+  "  set_tests_properties(\"\${t}\" PROPERTIES SKIP_REGULAR_EXPRESSION \"exact reproduction SKIPPED\")\n"
+  "endforeach()\n")

@@ -27,10 +27,11 @@ TEST_CASE("the unchanged model has no drift against golden/baselines.json", "[dr
     // Exact reproduction is a property of one sine and cosine kernel: on a machine with another
     // (a CPU without AVX2 gets libmvec's SSE4 kernel) last-bit differences move some pinned
     // quantities (38 when this machine was made to use the SSE4 kernel), which says nothing of a
-    // model edit. There the moves are printed and not asserted.
+    // model edit. There the moves are printed and the test is reported as skipped (CTest's
+    // SKIP_REGULAR_EXPRESSION on the line below, checks/tests/CMakeLists.txt), never as passed.
     const std::string mismatch = f15::golden::trigonometry_mismatch(baselines);
     if (!mismatch.empty()) {
-        WARN("not asserted: " << mismatch);
+        std::cout << "[drift] exact reproduction SKIPPED (not comparable here): " << mismatch << "\n";
         return;
     }
     CHECK(items.empty());
