@@ -94,7 +94,7 @@ AutoFiles auto_files(const aircraft::RunResult& r) {
 void write_auto_files(const aircraft::RunResult& r, const std::filesystem::path& dir) {
     const auto f = auto_files(r);
     std::filesystem::create_directories(dir);
-    io::write_files_atomically({{dir / ("b." + r.spec.name), f.b}, {dir / ("s." + r.spec.name), f.s},
+    io::write_files_checked({{dir / ("b." + r.spec.name), f.b}, {dir / ("s." + r.spec.name), f.s},
                                 {dir / ("d." + r.spec.name), f.d}});
 }
 

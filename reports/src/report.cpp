@@ -464,7 +464,7 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
             h << "<tr><th>wall time: " << esc(part) << "</th><td>" << num(s) << " s</td></tr>\n";
         summary.seconds = since(t_all);
         h << "<tr><th>wall time: whole report</th><td>" << num(summary.seconds) << " s</td></tr>\n</table>\n</body></html>\n";
-        io::write_file_atomically(tmp / "index.html", h.str());
+        io::write_file_checked(tmp / "index.html", h.str());
     }
     folder.commit();
     return summary;

@@ -83,8 +83,7 @@ CVector eigenvector_near(const Matrix& M, Complex target) {
 // The formula's three terms (before the division by 2 w) with the given step scale.
 struct LyapunovTerms {
     Complex c, b1, b2;  // <p, C(q,q,conj q)>, <p, B(q, A^-1 B(q, conj q))>, <p, B(conj q, (2iw - A)^-1 B(q,q))>
-    double jacobian_norm;  // |A| (Frobenius)
-    double conditioning;   // smallest |eigenvalue| of A but the pair +-iw, over w
+    Matrix A;              // the Jacobian at the point
 };
 LyapunovTerms lyapunov_terms(const Problem& p, const Vector& u, double lambda, double omega, double step_scale) {
     const Derivatives d(p, u, lambda, step_scale);
@@ -101,7 +100,7 @@ LyapunovTerms lyapunov_terms(const Problem& p, const Vector& u, double lambda, d
     const CVector s1 = A.cast<Complex>().partialPivLu().solve(b_qqb);
     const CMatrix shifted = (Complex(2.0) * iw) * CMatrix::Identity(n, n) - A.cast<Complex>();
     const CVector s2 = shifted.partialPivLu().solve(b_qq);
-    return {pv.dot(d.C(q, q, qb)), pv.dot(d.B(q, s1)), pv.dot(d.B(qb, s2)), A.norm(), zero_hopf_ratio(A, omega)};
+    return {pv.dot(d.C(q, q, qb)), pv.dot(d.B(q, s1)), pv.dot(d.B(qb, s2)), A};
 }
 double combine(const LyapunovTerms& t, double omega) { return (t.c - 2.0 * t.b1 + t.b2).real() / (2.0 * omega); }
 
@@ -152,10 +151,10 @@ LyapunovEstimate first_lyapunov_coefficient_checked(const Problem& p, const Vect
     const LyapunovTerms t = lyapunov_terms(p, u, lambda, omega, 1.0);
     LyapunovEstimate e;
     e.value = combine(t, omega);
-    e.conditioning = t.conditioning;
+    e.conditioning = zero_hopf_ratio(t.A, omega);
     e.at_double_steps = combine(lyapunov_terms(p, u, lambda, omega, 2.0), omega);
     e.terms = (std::abs(t.c) + 2.0 * std::abs(t.b1) + std::abs(t.b2)) / (2.0 * std::abs(omega));
-    e.rounding = 1e3 * std::numeric_limits<double>::epsilon() * t.jacobian_norm / (kStepC * kStepC) / (2.0 * std::abs(omega));
+    e.rounding = 1e3 * std::numeric_limits<double>::epsilon() * t.A.norm() / (kStepC * kStepC) / (2.0 * std::abs(omega));
     return e;
 }
 

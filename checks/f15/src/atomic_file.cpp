@@ -56,6 +56,10 @@ void write_file(const fs::path& p, const std::string& content, bool durable) {
 
 void write_file_checked(const fs::path& path, const std::string& content) { write_file(path, content, false); }
 
+void write_files_checked(const std::vector<std::pair<fs::path, std::string>>& files) {
+    for (const auto& [path, content] : files) write_file(path, content, false);
+}
+
 void sync_path(const fs::path& path) {
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd < 0) fail(path, "cannot open to sync", errno);

@@ -121,7 +121,7 @@ std::string curve_csv(const CurveRunResult& r) {
 
 void write_curve_outputs(const CurveRunResult& r, const std::filesystem::path& dir) {
     std::filesystem::create_directories(dir);
-    io::write_files_atomically({{dir / "curve.json", curve_json(r).dump(1) + "\n"},
+    io::write_files_checked({{dir / "curve.json", curve_json(r).dump(1) + "\n"},
                                 {dir / "special_points.json", curve_special_points_json(r).dump(1) + "\n"},
                                 {dir / "curve.csv", curve_csv(r)}});
 }

@@ -107,7 +107,7 @@ std::string orbits_csv(const CycleRunResult& r) {
 
 void write_cycle_outputs(const CycleRunResult& r, const std::filesystem::path& dir) {
     std::filesystem::create_directories(dir);
-    io::write_files_atomically({{dir / "orbits.json", orbits_json(r).dump(1) + "\n"},
+    io::write_files_checked({{dir / "orbits.json", orbits_json(r).dump(1) + "\n"},
                                 {dir / "special_points.json", cycle_special_points_json(r).dump(1) + "\n"},
                                 {dir / "orbits.csv", orbits_csv(r)}});
 }

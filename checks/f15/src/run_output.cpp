@@ -97,7 +97,7 @@ std::string branch_csv(const RunResult& r) {
 
 void write_run_outputs(const RunResult& r, const std::filesystem::path& dir) {
     std::filesystem::create_directories(dir);
-    io::write_files_atomically({{dir / "branch.json", branch_json(r).dump(1) + "\n"},
+    io::write_files_checked({{dir / "branch.json", branch_json(r).dump(1) + "\n"},
                                 {dir / "special_points.json", special_points_json(r).dump(1) + "\n"},
                                 {dir / "branch.csv", branch_csv(r)}});
 }

@@ -395,7 +395,7 @@ void write_simulation_outputs(const SimulationResult& r, const std::filesystem::
         events.push_back({{"type", e.type}, {"t", e.t}, {"state", st}, {"note", e.note}});
     }
     std::filesystem::create_directories(dir);
-    io::write_files_atomically({{dir / "history.csv", csv.str()}, {dir / "events.json", events.dump(1) + "\n"}});
+    io::write_files_checked({{dir / "history.csv", csv.str()}, {dir / "events.json", events.dump(1) + "\n"}});
 }
 
 }  // namespace f15::aircraft

@@ -20,6 +20,7 @@ struct AutoFiles {
 };
 
 AutoFiles auto_files(const aircraft::RunResult& r);
+// Into dir, a staging folder (io::OutputFolder), whose commit syncs them.
 void write_auto_files(const aircraft::RunResult& r, const std::filesystem::path& dir);
 
 // One labelled row of a b.NAME file read back: branch, type code, label and parameter.

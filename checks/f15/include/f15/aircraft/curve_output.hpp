@@ -22,7 +22,8 @@ nlohmann::json curve_json(const CurveRunResult& r);
 nlohmann::json curve_special_points_json(const CurveRunResult& r);
 std::string curve_csv(const CurveRunResult& r);
 
-// Writes the three files into dir (created if needed), all or none.
+// Writes the three files into dir (created if needed), a staging folder (io::OutputFolder):
+// its commit makes them appear all or none, and syncs them.
 void write_curve_outputs(const CurveRunResult& r, const std::filesystem::path& dir);
 
 }  // namespace f15::aircraft

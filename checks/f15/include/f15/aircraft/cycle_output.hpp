@@ -25,7 +25,8 @@ std::string orbits_csv(const CycleRunResult& r);
 // Min and max of each state over one orbit (at the collocation nodes).
 std::pair<engine::Vector, engine::Vector> orbit_extent(const engine::Orbit& o);
 
-// Writes the three files into dir (created if needed), all or none.
+// Writes the three files into dir (created if needed), a staging folder (io::OutputFolder):
+// its commit makes them appear all or none, and syncs them.
 void write_cycle_outputs(const CycleRunResult& r, const std::filesystem::path& dir);
 
 }  // namespace f15::aircraft

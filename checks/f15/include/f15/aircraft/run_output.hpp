@@ -21,7 +21,8 @@ nlohmann::json branch_json(const RunResult& r);
 nlohmann::json special_points_json(const RunResult& r);
 std::string branch_csv(const RunResult& r);
 
-// Writes the three files into dir (created if needed), all or none.
+// Writes the three files into dir (created if needed), a staging folder (io::OutputFolder):
+// its commit makes them appear all or none, and syncs them.
 void write_run_outputs(const RunResult& r, const std::filesystem::path& dir);
 
 }  // namespace f15::aircraft

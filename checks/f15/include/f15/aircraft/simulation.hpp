@@ -91,7 +91,8 @@ SimulationResult simulate(const SimulationSpec& spec);
 // The first event of a type, or nullptr.
 const SimulationEvent* first_event(const SimulationResult& r, const std::string& type);
 
-// history.csv (t and the 8 states on the output grid) and events.json, all or none.
+// history.csv (t and the 8 states on the output grid) and events.json into dir, a staging
+// folder (io::OutputFolder): its commit makes them appear all or none, and syncs them.
 void write_simulation_outputs(const SimulationResult& r, const std::filesystem::path& dir);
 
 }  // namespace f15::aircraft

@@ -18,6 +18,7 @@ void write_files_atomically(const std::vector<std::pair<std::filesystem::path, s
 // One file written in place (inside a staging folder that is itself renamed when complete, see
 // output_folder.hpp): every write and the close checked, no fsync (the folder's commit syncs).
 void write_file_checked(const std::filesystem::path& path, const std::string& content);
+void write_files_checked(const std::vector<std::pair<std::filesystem::path, std::string>>& files);
 
 // fsync of a file or folder by path (a folder after a rename in it, so the rename is durable).
 void sync_path(const std::filesystem::path& path);
