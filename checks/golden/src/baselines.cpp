@@ -29,83 +29,80 @@ json vec(const Eigen::VectorXd& v) {
 
 }  // namespace
 
+// What each kind of run pins (one function a kind: run_kinds.cpp lists them).
+json equilibrium_baseline(const aircraft::RunResult& r) {
+    json pts = json::array();
+    for (std::size_t b = 0; b < r.branches.size(); ++b)
+        for (const auto& sp : r.branches[b].branch.special) {
+            json ev = json::array();
+            for (const auto& l : sp.eigenvalues) ev.push_back({l.real(), l.imag()});
+            json p = {{"branch", b}, {"type", engine::to_string(sp.type)}, {"parameter", sp.lambda},
+                      {"state", vec(sp.u)}, {"eigenvalues", ev}};
+            if (sp.type == engine::PointType::HB) {
+                p["frequency"] = sp.frequency;
+                p["lyapunov1"] = std::isfinite(sp.lyapunov1) ? json(sp.lyapunov1) : json(nullptr);
+            }
+            pts.push_back(p);
+        }
+    return {{"branches", r.branches.size()}, {"special_points", pts}};
+}
+
+json curve_baseline(const aircraft::CurveRunResult& r) {
+    json pts = json::array();
+    for (std::size_t c = 0; c < r.curves.size(); ++c)
+        for (const auto& sp : r.curves[c].curve.special) {
+            json p = {{"curve", c}, {"type", engine::to_string(sp.type)}, {"parameters", {sp.point.a, sp.point.b}},
+                      {"state", vec(sp.point.u)}};
+            if (r.spec.start_type == engine::PointType::HB) p["frequency"] = sp.point.frequency;
+            pts.push_back(p);
+        }
+    return {{"curves", r.curves.size()}, {"special_points", pts}};
+}
+
+json simulation_baseline(const aircraft::SimulationResult& r) {
+    json evs = json::array();
+    for (const auto& e : r.events) evs.push_back({{"type", e.type}, {"t", e.t}, {"state", vec(e.state)}});
+    return {{"events", evs}};
+}
+
+json cycle_baseline(const aircraft::CycleRunResult& r) {
+    json pts = json::array();
+    for (const auto& sp : r.family.special) {
+        pts.push_back({{"type", engine::to_string(sp.type)}, {"parameter", sp.orbit.lambda}, {"period", sp.orbit.period},
+                       {"min", vec(sp.orbit.profile.nodes.rowwise().minCoeff())},
+                       {"max", vec(sp.orbit.profile.nodes.rowwise().maxCoeff())},
+                       {"unstable_before", sp.unstable_before}, {"unstable_after", sp.unstable_after}});
+    }
+    return {{"hopf", r.hopf.lambda}, {"orbits", r.family.orbits.size()}, {"special_points", pts}};
+}
+
+namespace {
+
+// One section of the baselines: each named run's pinned entry, or its error (a run that fails
+// under a model edit, its start no longer converging, is recorded as such).
+template <class Result>
+json section(const std::vector<std::string>& names, const Result& (*result)(const std::string&), json (*pin)(const Result&)) {
+    json s = json::object();
+    for (const auto& name : names) {
+        const Result* r = nullptr;
+        try {
+            r = &result(name);
+        } catch (const std::exception& e) {
+            s[name] = {{"error", e.what()}};
+            continue;
+        }
+        s[name] = pin(*r);
+    }
+    return s;
+}
+
+}  // namespace
+
 json compute_baselines() {
-    json eq = json::object(), sims = json::object();
-    for (const auto& name : thesis_run_names()) {
-        // A run that fails under a model edit (its start no longer converges) is recorded as such.
-        const aircraft::RunResult* rp = nullptr;
-        try {
-            rp = &thesis_run(name);
-        } catch (const std::exception& e) {
-            eq[name] = {{"error", e.what()}};
-            continue;
-        }
-        const auto& r = *rp;
-        json pts = json::array();
-        for (std::size_t b = 0; b < r.branches.size(); ++b)
-            for (const auto& sp : r.branches[b].branch.special) {
-                json ev = json::array();
-                for (const auto& l : sp.eigenvalues) ev.push_back({l.real(), l.imag()});
-                json p = {{"branch", b}, {"type", engine::to_string(sp.type)}, {"parameter", sp.lambda},
-                          {"state", vec(sp.u)}, {"eigenvalues", ev}};
-                if (sp.type == engine::PointType::HB) {
-                    p["frequency"] = sp.frequency;
-                    p["lyapunov1"] = std::isfinite(sp.lyapunov1) ? json(sp.lyapunov1) : json(nullptr);
-                }
-                pts.push_back(p);
-            }
-        eq[name] = {{"branches", r.branches.size()}, {"special_points", pts}};
-    }
-    json curves = json::object();
-    for (const auto& name : thesis_curve_names()) {
-        const aircraft::CurveRunResult* rp = nullptr;
-        try {
-            rp = &thesis_curve(name);
-        } catch (const std::exception& e) {
-            curves[name] = {{"error", e.what()}};
-            continue;
-        }
-        json pts = json::array();
-        for (std::size_t c = 0; c < rp->curves.size(); ++c)
-            for (const auto& sp : rp->curves[c].curve.special) {
-                json p = {{"curve", c}, {"type", engine::to_string(sp.type)}, {"parameters", {sp.point.a, sp.point.b}},
-                          {"state", vec(sp.point.u)}};
-                if (rp->spec.start_type == engine::PointType::HB) p["frequency"] = sp.point.frequency;
-                pts.push_back(p);
-            }
-        curves[name] = {{"curves", rp->curves.size()}, {"special_points", pts}};
-    }
-    for (const auto& name : thesis_simulation_names()) {
-        const aircraft::SimulationResult* rp = nullptr;
-        try {
-            rp = &thesis_simulation(name);
-        } catch (const std::exception& e) {
-            sims[name] = {{"error", e.what()}};
-            continue;
-        }
-        const auto& r = *rp;
-        json evs = json::array();
-        for (const auto& e : r.events) evs.push_back({{"type", e.type}, {"t", e.t}, {"state", vec(e.state)}});
-        sims[name] = {{"events", evs}};
-    }
-    json cycles = json::object();
-    for (const auto& name : thesis_cycle_names()) {
-        const aircraft::CycleRunResult* rp = nullptr;
-        try {
-            rp = &thesis_cycles(name);
-        } catch (const std::exception& e) {
-            cycles[name] = {{"error", e.what()}};
-            continue;
-        }
-        json pts = json::array();
-        for (const auto& sp : rp->family.special) {
-            pts.push_back({{"type", engine::to_string(sp.type)}, {"parameter", sp.orbit.lambda}, {"period", sp.orbit.period},
-                           {"min", vec(sp.orbit.profile.nodes.rowwise().minCoeff())},
-                           {"max", vec(sp.orbit.profile.nodes.rowwise().maxCoeff())},
-                           {"unstable_before", sp.unstable_before}, {"unstable_after", sp.unstable_after}});
-        }
-        cycles[name] = {{"hopf", rp->hopf.lambda}, {"orbits", rp->family.orbits.size()}, {"special_points", pts}};
-    }
+    json eq = section(thesis_run_names(), &thesis_run, &equilibrium_baseline);
+    json curves = section(thesis_curve_names(), &thesis_curve, &curve_baseline);
+    json sims = section(thesis_simulation_names(), &thesis_simulation, &simulation_baseline);
+    json cycles = section(thesis_cycle_names(), &thesis_cycles, &cycle_baseline);
     return {{"schema", "f15check-baselines/1"},
             {"written_by", "f15check bless (from a computed run; never edited by hand)"},
             {"model_edit", model_edit_label().empty() ? "none" : model_edit_label()},

@@ -10,7 +10,20 @@
 #include <string>
 #include <vector>
 
+namespace f15::aircraft {
+struct RunResult;
+struct CurveRunResult;
+struct SimulationResult;
+struct CycleRunResult;
+}  // namespace f15::aircraft
+
 namespace f15::golden {
+
+// What one run of each kind pins: its section's entry for that run.
+nlohmann::json equilibrium_baseline(const aircraft::RunResult& r);
+nlohmann::json curve_baseline(const aircraft::CurveRunResult& r);
+nlohmann::json simulation_baseline(const aircraft::SimulationResult& r);
+nlohmann::json cycle_baseline(const aircraft::CycleRunResult& r);
 
 // The baselines of the current model (with the current model edit, if any).
 nlohmann::json compute_baselines();
