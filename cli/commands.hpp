@@ -12,7 +12,7 @@ std::string eval_help_footer();
 // (a malformed run file, a folder that is not the tool's, a start that does not converge);
 // nothing half-written is left (f15/io/output_folder.hpp). RUNFILE "-" is standard input.
 // `quiet`: no progress or summary lines (warnings and errors still). `auto_files`: also AUTO-07p's
-// b.NAME, s.NAME and d.NAME (f15/reports/auto_format.hpp).
+// b.NAME, s.NAME and d.NAME (f15/aircraft/auto_format.hpp).
 int run_run(const std::string& run_file, const std::string& out_dir, bool quiet, bool auto_files, std::ostream& err);
 
 // `f15check simulate RUNFILE --out DIR`: exit 0 with history.csv and events.json written, or 2.

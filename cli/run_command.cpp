@@ -16,7 +16,7 @@
 #include "f15/aircraft/run_output.hpp"
 #include "f15/aircraft/two_parameter_problem.hpp"
 #include "f15/io/output_folder.hpp"
-#include "f15/reports/auto_format.hpp"
+#include "f15/aircraft/auto_format.hpp"
 #include "outside_range.hpp"
 #include "progress.hpp"
 
@@ -33,7 +33,7 @@ int run_periodic(const aircraft::CycleRunSpec& spec, io::OutputFolder& folder, b
     const Heartbeat beat("f15check run", !quiet);
     const auto r = aircraft::run_cycles(spec);
     aircraft::write_cycle_outputs(r, folder.staging());
-    if (auto_files) reports::write_auto_files(reports::auto_files(r), spec.name, folder.staging());
+    if (auto_files) aircraft::write_auto_files(aircraft::auto_files(r), spec.name, folder.staging());
     flag_outside_physical_range(folder, spec.outside_physical_range, "f15check run", err);
     folder.commit();
     say << "f15check run: " << r.family.orbits.size() << " orbits from " << (spec.parent ? "the " + spec.start.type_name : "the Hopf")
@@ -51,7 +51,7 @@ int run_two_parameter(const aircraft::CurveRunSpec& spec, io::OutputFolder& fold
     const Heartbeat beat("f15check run", !quiet);
     const auto result = aircraft::run_curve(spec);
     aircraft::write_curve_outputs(result, folder.staging());
-    if (auto_files) reports::write_auto_files(reports::auto_files(result), spec.name, folder.staging());
+    if (auto_files) aircraft::write_auto_files(aircraft::auto_files(result), spec.name, folder.staging());
     flag_outside_physical_range(folder, result.spec.outside_physical_range, "f15check run", err);
     folder.commit();
     int specials = 0;
@@ -71,7 +71,7 @@ int run_equilibrium(const aircraft::RunSpec& spec, io::OutputFolder& folder, boo
     const Heartbeat beat("f15check run", !quiet);
     const auto result = aircraft::run_equilibrium(spec);
     aircraft::write_run_outputs(result, folder.staging());
-    if (auto_files) reports::write_auto_files(reports::auto_files(result), spec.name, folder.staging());
+    if (auto_files) aircraft::write_auto_files(aircraft::auto_files(result), spec.name, folder.staging());
     flag_outside_physical_range(folder, spec.outside_physical_range, "f15check run", err);
     folder.commit();
     int specials = 0;

@@ -1,5 +1,5 @@
 # reports/: turns runs and golden results into the validation report; no numerics of its own.
-add_library(f15_reports STATIC src/report.cpp src/figures.cpp src/region_maps.cpp src/auto_format.cpp
+add_library(f15_reports STATIC src/report.cpp src/figures.cpp src/region_maps.cpp
                                src/figure_config.cpp src/composite_figure.cpp src/axis_labels.cpp)
 target_include_directories(f15_reports PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(f15_reports PUBLIC f15_golden f15_aircraft nlohmann_json::nlohmann_json)

@@ -16,7 +16,7 @@
 
 #include "f15/golden/scorecard.hpp"
 #include "f15/golden/thesis_runs.hpp"
-#include "f15/reports/auto_format.hpp"
+#include "f15/aircraft/auto_format.hpp"
 #include "f15/reports/report.hpp"
 
 namespace fs = std::filesystem;
@@ -202,11 +202,11 @@ TEST_CASE("the validation report is complete, its links resolve, and its AUTO fi
         for (const auto& e : fs::directory_iterator(report_dir() / "runs")) {
             const std::string name = e.path().filename().string();
             INFO(name);
-            const auto all_labels = f15::reports::read_auto_labels(slurp(e.path() / ("b." + name)));
+            const auto all_labels = f15::aircraft::read_auto_labels(slurp(e.path() / ("b." + name)));
             const auto specials = nlohmann::json::parse(slurp(e.path() / "special_points.json"));
             // Each branch's first row is labelled EP (AUTO's start), which the JSON does not list;
             // its end, EP or MX (-9) after a failure, is the JSON's EP.
-            std::vector<f15::reports::AutoLabel> labels;
+            std::vector<f15::aircraft::AutoLabel> labels;
             for (std::size_t i = 0; i < all_labels.size(); ++i) {
                 CHECK(all_labels[i].label == static_cast<int>(i + 1));
                 if (std::abs(all_labels[i].point) != 1) labels.push_back(all_labels[i]);

@@ -21,7 +21,7 @@
 #include "f15/io/atomic_file.hpp"
 #include "f15/io/output_folder.hpp"
 #include "f15/model/variant.hpp"
-#include "f15/reports/auto_format.hpp"
+#include "f15/aircraft/auto_format.hpp"
 #include "f15/reports/composite_figure.hpp"
 #include "f15/reports/figure_config.hpp"
 #include "f15/reports/figures.hpp"
@@ -141,7 +141,7 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
             const auto& c = cycle_results[cycle_names[i]] = golden::thesis_cycles(cycle_names[i]);
             cycles_of_run[c.spec.equilibrium_run()].push_back(&c);
             aircraft::write_cycle_outputs(c, tmp / "cycles" / cycle_names[i]);
-            write_auto_files(auto_files(c), cycle_names[i], tmp / "cycles" / cycle_names[i]);
+            aircraft::write_auto_files(aircraft::auto_files(c), cycle_names[i], tmp / "cycles" / cycle_names[i]);
             cycle_figure(c, tmp / "figures" / ("cycles-" + cycle_names[i] + ".svg"));
         }
         part_seconds["cycle families"] = since(t0);
@@ -156,7 +156,7 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
             const auto& r = golden::thesis_run(runs[i]);
             run_results[runs[i]] = r;
             aircraft::write_run_outputs(r, tmp / "runs" / runs[i]);
-            write_auto_files(auto_files(r), runs[i], tmp / "runs" / runs[i]);
+            aircraft::write_auto_files(aircraft::auto_files(r), runs[i], tmp / "runs" / runs[i]);
             bifurcation_figure(r, overlays[runs[i]], cycles_of_run[runs[i]], tmp / "figures" / (runs[i] + ".svg"));
         }
         part_seconds["equilibrium runs and diagrams"] = since(t0);
@@ -183,7 +183,7 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
             progress << "[report] curve " << i + 1 << "/" << curve_names.size() << ": " << curve_names[i] << "\n" << std::flush;
             curve_results[curve_names[i]] = golden::thesis_curve(curve_names[i]);
             aircraft::write_curve_outputs(curve_results[curve_names[i]], tmp / "curves" / curve_names[i]);
-            write_auto_files(auto_files(curve_results[curve_names[i]]), curve_names[i], tmp / "curves" / curve_names[i]);
+            aircraft::write_auto_files(aircraft::auto_files(curve_results[curve_names[i]]), curve_names[i], tmp / "curves" / curve_names[i]);
         }
         auto thesis_value = [&](const std::string& measure) {
             for (const auto& c : claims.at("claims"))

@@ -27,7 +27,7 @@
 #include "f15/aircraft/cycle_run.hpp"
 #include "f15/aircraft/equilibrium_run.hpp"
 
-namespace f15::reports {
+namespace f15::aircraft {
 
 struct AutoFiles {
     std::string b, s, d;
@@ -49,4 +49,4 @@ std::vector<AutoLabel> read_auto_labels(const std::string& b_file_text);
 // AUTO's ES19.10E3: 19 characters, 11 significant digits, a three-digit exponent.
 std::string auto_number(double x);
 
-}  // namespace f15::reports
+}  // namespace f15::aircraft

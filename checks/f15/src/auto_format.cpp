@@ -1,4 +1,4 @@
-#include "f15/reports/auto_format.hpp"
+#include "f15/aircraft/auto_format.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -8,7 +8,7 @@
 #include "f15/aircraft/two_parameter_problem.hpp"
 #include "f15/io/atomic_file.hpp"
 
-namespace f15::reports {
+namespace f15::aircraft {
 namespace {
 
 constexpr int kNdim = model::kStates;
@@ -461,4 +461,4 @@ std::vector<AutoLabel> read_auto_labels(const std::string& text) {
     return out;
 }
 
-}  // namespace f15::reports
+}  // namespace f15::aircraft
