@@ -83,7 +83,8 @@ endforeach()
 
 # The thesis's claims (golden/thesis_claims.json) measured on the thesis's runs.
 set(F15_CHECK_LIBS f15_golden)
-f15_add_checks(f15_golden_tests golden golden_claims.cpp golden_curves.cpp golden_cycles.cpp golden_special_points.cpp)
+f15_add_checks(f15_golden_tests golden golden_claims.cpp golden_curves.cpp golden_cycles.cpp golden_special_points.cpp
+  golden_run_kinds.cpp)
 target_compile_definitions(f15_golden_tests PRIVATE F15_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # The simulator against the analysis, its convergence study and determinism.

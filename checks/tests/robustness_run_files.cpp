@@ -147,7 +147,7 @@ TEST_CASE("malformed run files are rejected with the field named, and nothing is
         {"missing kind", "{\"schema\": \"f15check-run/1\", \"name\": \"t\"}", "schema", "kind: missing"},
         {"empty name", replaced(run_file(""), "\"name\": \"t\"", "\"name\": \"\""), "schema", "name: must be a non-empty string"},
         {"unknown kind (left to the loader, which lists the kinds it runs)", "{\"schema\": \"f15check-run/1\", \"name\": \"t\", \"kind\": \"cycles\"}",
-         "semantic", "kind: \"cycles\" is not supported (allowed: equilibrium, periodic, two_parameter)"},
+         "semantic", "kind: \"cycles\" is not supported (allowed: equilibrium, periodic, two_parameter, simulation)"},
         {"unknown parameter", run_file("", kGoodStart, "\"flaps\""), "semantic", "unknown parameter 'flaps'"},
         {"parameter not a string", run_file("", kGoodStart, "3"), "schema", "parameter: must be a string"},
         {"range reversed", run_file("", kGoodStart, "\"elevator\"", "[15, -30]"), "semantic", "range: min must be below max"},
@@ -284,7 +284,7 @@ TEST_CASE("malformed periodic-orbit run files are rejected with the field named,
 
 TEST_CASE("malformed simulation files are rejected with the field named, and nothing is written", "[robustness]") {
     const std::vector<Case> cases = {
-        {"equilibrium file given to simulate", run_file(""), "semantic", "kind: must be \"simulation\""},
+        {"equilibrium file given to simulate", run_file(""), "semantic", "kind: \"equilibrium\" files are computed by `f15check run"},
         {"missing duration", "{\"schema\": \"f15check-run/1\", \"name\": \"t\", \"kind\": \"simulation\", " + kGoodStart + "}", "schema", "duration: missing"},
         {"negative duration", sim_file("").replace(sim_file("").find("\"duration\": 1"), 13, "\"duration\": -5"), "schema", "duration: -5 is outside the allowed range [1e-06, 100000]"},
         {"duration a string", sim_file("").replace(sim_file("").find("\"duration\": 1"), 13, "\"duration\": \"1\""), "schema", "duration: must be a number in [1e-06, 100000]"},

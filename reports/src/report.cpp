@@ -11,17 +11,14 @@
 #include <ostream>
 #include <sstream>
 
-#include "f15/aircraft/cycle_output.hpp"
-#include "f15/aircraft/curve_output.hpp"
-#include "f15/aircraft/run_output.hpp"
 #include "f15/aircraft/two_parameter_problem.hpp"
 #include "f15/golden/baselines.hpp"
+#include "f15/golden/run_kinds.hpp"
 #include "f15/golden/scorecard.hpp"
 #include "f15/golden/thesis_runs.hpp"
 #include "f15/io/atomic_file.hpp"
 #include "f15/io/output_folder.hpp"
 #include "f15/model/variant.hpp"
-#include "f15/aircraft/auto_format.hpp"
 #include "f15/reports/composite_figure.hpp"
 #include "f15/reports/figure_config.hpp"
 #include "f15/reports/figures.hpp"
@@ -131,60 +128,45 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
                     overlays[k["overlay"].at("run")].push_back({c.at("id").get<std::string>() + " thesis",
                                                                 k["overlay"].at("axis"), k.at("thesis"), k.at("tolerance")});
 
-        // Cycle families (they start from the equilibrium runs' Hopf points): outputs and figures.
+        // Every thesis run of every kind, independent runs on the machine's cores (the results are
+        // those of one thread: golden/run_kinds.hpp), then each run's outputs in its kind's folder.
         auto t0 = Clock::now();
+        const int jobs = golden::default_jobs();
+        progress << "[report] computing the thesis's runs on " << jobs << (jobs == 1 ? " thread\n" : " threads\n") << std::flush;
+        golden::compute_thesis_runs(jobs);
+        part_seconds["thesis runs, computed on " + std::to_string(jobs) + (jobs == 1 ? " thread" : " threads")] = since(t0);
+        t0 = Clock::now();
+        for (const auto* kind : golden::run_kinds())
+            for (const auto& name : golden::thesis_names(*kind)) kind->write(name, tmp / kind->outputs() / name);
+        part_seconds["run outputs"] = since(t0);
+
+        // The figures of each kind. Copies: the golden caches are cleared whenever a model edit
+        // is set (claim M1, variants).
+        t0 = Clock::now();
         const auto cycle_names = golden::thesis_cycle_names();
         std::map<std::string, aircraft::CycleRunResult> cycle_results;
         std::map<std::string, std::vector<const aircraft::CycleRunResult*>> cycles_of_run;
-        for (std::size_t i = 0; i < cycle_names.size(); ++i) {
-            progress << "[report] cycle family " << i + 1 << "/" << cycle_names.size() << ": " << cycle_names[i] << "\n" << std::flush;
-            const auto& c = cycle_results[cycle_names[i]] = golden::thesis_cycles(cycle_names[i]);
+        for (const auto& name : cycle_names) {
+            const auto& c = cycle_results[name] = golden::thesis_cycles(name);
             cycles_of_run[c.spec.equilibrium_run()].push_back(&c);
-            aircraft::write_cycle_outputs(c, tmp / "cycles" / cycle_names[i]);
-            aircraft::write_auto_files(aircraft::auto_files(c), cycle_names[i], tmp / "cycles" / cycle_names[i]);
-            cycle_figure(c, tmp / "figures" / ("cycles-" + cycle_names[i] + ".svg"));
+            cycle_figure(c, tmp / "figures" / ("cycles-" + name + ".svg"));
         }
-        part_seconds["cycle families"] = since(t0);
-
-        // Equilibrium runs: outputs, AUTO files, diagrams.
-        t0 = Clock::now();
         const auto runs = golden::thesis_run_names();
-        // Copies: the golden caches are cleared whenever a model edit is set (claim M1, variants).
         std::map<std::string, aircraft::RunResult> run_results;
-        for (std::size_t i = 0; i < runs.size(); ++i) {
-            progress << "[report] run " << i + 1 << "/" << runs.size() << ": " << runs[i] << "\n" << std::flush;
-            const auto& r = golden::thesis_run(runs[i]);
-            run_results[runs[i]] = r;
-            aircraft::write_run_outputs(r, tmp / "runs" / runs[i]);
-            aircraft::write_auto_files(aircraft::auto_files(r), runs[i], tmp / "runs" / runs[i]);
-            bifurcation_figure(r, overlays[runs[i]], cycles_of_run[runs[i]], tmp / "figures" / (runs[i] + ".svg"));
+        for (const auto& name : runs) {
+            const auto& r = run_results[name] = golden::thesis_run(name);
+            bifurcation_figure(r, overlays[name], cycles_of_run[name], tmp / "figures" / (name + ".svg"));
         }
-        part_seconds["equilibrium runs and diagrams"] = since(t0);
-
-        // Simulations: outputs and time histories.
-        t0 = Clock::now();
         const auto sims = golden::thesis_simulation_names();
         std::map<std::string, aircraft::SimulationResult> sim_results;
-        for (std::size_t i = 0; i < sims.size(); ++i) {
-            progress << "[report] simulation " << i + 1 << "/" << sims.size() << ": " << sims[i] << "\n" << std::flush;
-            const auto& r = golden::thesis_simulation(sims[i]);
-            sim_results[sims[i]] = r;
-            aircraft::write_simulation_outputs(r, tmp / "simulations" / sims[i]);
-            history_figure(r, tmp / "figures" / (sims[i] + ".svg"));
-        }
-        part_seconds["simulations and time histories"] = since(t0);
+        for (const auto& name : sims) history_figure(sim_results[name] = golden::thesis_simulation(name), tmp / "figures" / (name + ".svg"));
+        part_seconds["bifurcation diagrams, cycle families and time histories"] = since(t0);
 
-        // Two-parameter curves: outputs and the region maps, with the one-parameter diagrams'
-        // special points and the thesis's values marked.
+        // The region maps: the two-parameter curves, with the one-parameter diagrams' special
+        // points and the thesis's values marked.
         t0 = Clock::now();
-        const auto curve_names = golden::thesis_curve_names();
         std::map<std::string, aircraft::CurveRunResult> curve_results;
-        for (std::size_t i = 0; i < curve_names.size(); ++i) {
-            progress << "[report] curve " << i + 1 << "/" << curve_names.size() << ": " << curve_names[i] << "\n" << std::flush;
-            curve_results[curve_names[i]] = golden::thesis_curve(curve_names[i]);
-            aircraft::write_curve_outputs(curve_results[curve_names[i]], tmp / "curves" / curve_names[i]);
-            aircraft::write_auto_files(aircraft::auto_files(curve_results[curve_names[i]]), curve_names[i], tmp / "curves" / curve_names[i]);
-        }
+        for (const auto& name : golden::thesis_curve_names()) curve_results[name] = golden::thesis_curve(name);
         auto thesis_value = [&](const std::string& measure) {
             for (const auto& c : claims.at("claims"))
                 for (const auto& k : c.at("checks"))
@@ -219,7 +201,7 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
             maps.emplace_back(spec.id, std::move(m));
         }
         for (const auto& [name, m] : maps) region_map_figure(m, tmp / "figures" / (name + ".svg"));
-        part_seconds["two-parameter curves and region maps"] = since(t0);
+        part_seconds["region maps"] = since(t0);
 
         // The scorecard.
         t0 = Clock::now();

@@ -153,6 +153,8 @@ std::string run_document_kind(const nlohmann::json& doc) {
     return doc.is_object() && doc.contains("kind") && doc["kind"].is_string() ? doc["kind"].get<std::string>() : "";
 }
 
+void check_run_document(const json& doc, const std::string& source) { check_run_file_schema(doc, source); }
+
 std::string run_file_kind(const std::filesystem::path& path) {
     try {
         const json doc = read_json_file(path);

@@ -8,6 +8,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "f15/golden/run_kinds.hpp"
 #include "f15/golden/scorecard.hpp"
 #include "f15/golden/thesis_runs.hpp"
 #include "f15/io/atomic_file.hpp"
@@ -78,20 +79,16 @@ json cycle_baseline(const aircraft::CycleRunResult& r) {
 
 namespace {
 
-// One section of the baselines: each named run's pinned entry, or its error (a run that fails
+// One section of the baselines: each thesis run's pinned entry, or its error (a run that fails
 // under a model edit, its start no longer converging, is recorded as such).
-template <class Result>
-json section(const std::vector<std::string>& names, const Result& (*result)(const std::string&), json (*pin)(const Result&)) {
+json section(const RunKind& kind) {
     json s = json::object();
-    for (const auto& name : names) {
-        const Result* r = nullptr;
+    for (const auto& name : thesis_names(kind)) {
         try {
-            r = &result(name);
+            s[name] = kind.baseline(name);
         } catch (const std::exception& e) {
             s[name] = {{"error", e.what()}};
-            continue;
         }
-        s[name] = pin(*r);
     }
     return s;
 }
@@ -99,18 +96,13 @@ json section(const std::vector<std::string>& names, const Result& (*result)(cons
 }  // namespace
 
 json compute_baselines() {
-    json eq = section(thesis_run_names(), &thesis_run, &equilibrium_baseline);
-    json curves = section(thesis_curve_names(), &thesis_curve, &curve_baseline);
-    json sims = section(thesis_simulation_names(), &thesis_simulation, &simulation_baseline);
-    json cycles = section(thesis_cycle_names(), &thesis_cycles, &cycle_baseline);
-    return {{"schema", "f15check-baselines/1"},
-            {"written_by", "f15check bless (from a computed run; never edited by hand)"},
-            {"model_edit", model_edit_label().empty() ? "none" : model_edit_label()},
-            {"trigonometry", model::trigonometry_kernel()},
-            {"equilibria", eq},
-            {"simulations", sims},
-            {"curves", curves},
-            {"cycles", cycles}};
+    compute_thesis_runs(default_jobs());
+    json b = {{"schema", "f15check-baselines/1"},
+              {"written_by", "f15check bless (from a computed run; never edited by hand)"},
+              {"model_edit", model_edit_label().empty() ? "none" : model_edit_label()},
+              {"trigonometry", model::trigonometry_kernel()}};
+    for (const auto* kind : run_kinds()) b[kind->section()] = section(*kind);
+    return b;
 }
 
 json load_baselines() {

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "f15/golden/claim_measurements.hpp"
+#include "f15/golden/run_kinds.hpp"
 #include "f15/golden/thesis_runs.hpp"
 
 namespace f15::golden {
@@ -53,6 +54,11 @@ int rank(const std::string& status) {
 
 std::vector<ClaimResult> evaluate_claims(const json& claims, bool tolerate_failures, bool skip_cycle_families) {
     const auto& measures = claim_measurements();
+    // The runs the checks read, computed first on the machine's cores (golden/run_kinds.hpp).
+    std::vector<std::string> kinds;
+    for (const auto* k : run_kinds())
+        if (!skip_cycle_families || k->name() != "periodic") kinds.push_back(k->name());
+    compute_thesis_runs(default_jobs(), kinds);
     std::vector<ClaimResult> out;
     for (const auto& c : claims.at("claims")) {
         ClaimResult cr;

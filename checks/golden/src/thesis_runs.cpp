@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "f15/aircraft/equilibrium_problem.hpp"
+#include "f15/golden/run_kinds.hpp"
 #include "f15/io/json_schema.hpp"
 
 namespace f15::golden {
@@ -17,22 +18,6 @@ std::string& root() {
     return r;
 }
 
-std::map<std::string, aircraft::RunResult>& run_cache() {
-    static std::map<std::string, aircraft::RunResult> cache;
-    return cache;
-}
-std::map<std::string, aircraft::CycleRunResult>& cycle_cache() {
-    static std::map<std::string, aircraft::CycleRunResult> cache;
-    return cache;
-}
-std::map<std::string, aircraft::CurveRunResult>& curve_cache() {
-    static std::map<std::string, aircraft::CurveRunResult> cache;
-    return cache;
-}
-std::map<std::string, aircraft::SimulationResult>& simulation_cache() {
-    static std::map<std::string, aircraft::SimulationResult> cache;
-    return cache;
-}
 struct Edit {
     ModelEdit apply;
     std::string label;
@@ -45,34 +30,16 @@ Edit& edit() {
 
 void set_repository_root(const std::string& path) {
     root() = path;
-    run_cache().clear();
-    cycle_cache().clear();
-    curve_cache().clear();
-    simulation_cache().clear();
+    for (const auto* k : run_kinds()) k->clear();
 }
 const std::string& repository_root() { return root(); }
 
 void set_model_edit(ModelEdit apply, std::string label) {
     edit() = {std::move(apply), std::move(label)};
-    run_cache().clear();
-    cycle_cache().clear();
-    curve_cache().clear();
-    simulation_cache().clear();
+    for (const auto* k : run_kinds()) k->clear();
 }
 const std::string& model_edit_label() { return edit().label; }
 const ModelEdit& model_edit() { return edit().apply; }
-
-namespace {
-// The run files of a folder, of one kind ("" = any).
-std::vector<std::string> json_names(const std::string& dir, const std::string& kind = "") {
-    std::vector<std::string> n;
-    for (const auto& e : std::filesystem::directory_iterator(dir))
-        if (e.path().extension() == ".json" && (kind.empty() || aircraft::run_file_kind(e.path()) == kind))
-            n.push_back(e.path().stem().string());
-    std::sort(n.begin(), n.end());
-    return n;
-}
-}  // namespace
 
 // golden/schema/*.schema.json, embedded in the build.
 extern const std::string_view kThesisClaimsSchema;
@@ -102,55 +69,11 @@ nlohmann::json read_golden_file(const std::string& name, const std::string& sche
     return doc;
 }
 
-std::vector<std::string> thesis_run_names() { return json_names(repository_root() + "/checks/f15/runs", "equilibrium"); }
-std::vector<std::string> thesis_curve_names() { return json_names(repository_root() + "/checks/f15/runs", "two_parameter"); }
-std::vector<std::string> thesis_cycle_names() { return json_names(repository_root() + "/checks/f15/runs", "periodic"); }
-
-const aircraft::CurveRunResult& thesis_curve(const std::string& name) {
-    auto& cache = curve_cache();
-    auto it = cache.find(name);
-    if (it == cache.end()) {
-        const auto spec = aircraft::read_curve_run_file(repository_root() + "/checks/f15/runs/" + name + ".json");
-        it = cache.emplace(name, aircraft::run_curve(spec, thesis_run(spec.start_run))).first;
-    }
-    return it->second;
-}
-std::vector<std::string> thesis_simulation_names() { return json_names(repository_root() + "/checks/f15/simulations"); }
-
-const aircraft::RunResult& thesis_run(const std::string& name) {
-    auto& cache = run_cache();
-    auto it = cache.find(name);
-    if (it == cache.end()) {
-        auto spec = aircraft::read_run_file(repository_root() + "/checks/f15/runs/" + name + ".json");
-        if (edit().apply) edit().apply(spec.variant);
-        it = cache.emplace(name, aircraft::run_equilibrium(spec)).first;
-    }
-    return it->second;
-}
-
-const aircraft::CycleRunResult& thesis_cycles(const std::string& name) {
-    auto& cache = cycle_cache();
-    auto it = cache.find(name);
-    if (it == cache.end()) {
-        const auto spec = aircraft::read_cycle_run_file(repository_root() + "/checks/f15/runs/" + name + ".json");
-        const auto& equilibria = thesis_run(spec.equilibrium_run());
-        // A family started at another's PD or BPC reuses that family, computed once.
-        const aircraft::CycleRunResult* parent = spec.parent ? &thesis_cycles(spec.start.run) : nullptr;
-        it = cache.emplace(name, aircraft::run_cycles(spec, equilibria, parent)).first;
-    }
-    return it->second;
-}
-
-const aircraft::SimulationResult& thesis_simulation(const std::string& name) {
-    auto& cache = simulation_cache();
-    auto it = cache.find(name);
-    if (it == cache.end()) {
-        auto spec = aircraft::read_simulation_file(repository_root() + "/checks/f15/simulations/" + name + ".json");
-        if (edit().apply) edit().apply(spec.variant);
-        it = cache.emplace(name, aircraft::simulate(spec)).first;
-    }
-    return it->second;
-}
+// The results themselves are cached by their kinds (kinds/*.cpp).
+std::vector<std::string> thesis_run_names() { return thesis_names(run_kind("equilibrium")); }
+std::vector<std::string> thesis_curve_names() { return thesis_names(run_kind("two_parameter")); }
+std::vector<std::string> thesis_cycle_names() { return thesis_names(run_kind("periodic")); }
+std::vector<std::string> thesis_simulation_names() { return thesis_names(run_kind("simulation")); }
 
 double mean_over(const aircraft::SimulationResult& r, int k, double t0, double t1) {
     double sum = 0.0;

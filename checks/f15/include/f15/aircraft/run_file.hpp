@@ -83,6 +83,9 @@ RunSpec read_run_file(const std::filesystem::path& path);
 nlohmann::json read_run_document(const std::filesystem::path& path);
 // The name messages give the file: its path, or "(stdin)" for "-".
 std::string run_file_source(const std::filesystem::path& path);
+// The document checked against the run-file schema (every kind's sub-schema): RunFileError
+// "FILE: FIELD: what is wrong (allowed ...)" when it violates it.
+void check_run_document(const nlohmann::json& doc, const std::string& source);
 // The document's "kind", "" when it has none.
 std::string run_document_kind(const nlohmann::json& doc);
 

@@ -1,0 +1,81 @@
+#pragma once
+// Every kind of run file, registered once (run_kinds.cpp): how a file of the kind is parsed,
+// computed, written and summarised (`f15check run` and `f15check simulate`), and, for the
+// thesis's own files, which runs it starts from, its cached result and what it pins in
+// golden/baselines.json. The subcommands, the thesis-run cache, bless and drift and the report
+// go through this table, so a new kind is a file of its own (checks/golden/src/kinds/), its
+// sub-schema in checks/f15/schema/run.schema.json and one line in run_kinds.cpp.
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json_fwd.hpp>
+#include <string>
+#include <vector>
+
+namespace f15::golden {
+
+// One run file, parsed and checked, ready to compute (what a subcommand does with it).
+class PreparedRun {
+public:
+    virtual ~PreparedRun() = default;
+    // What is about to be computed: "spin_elevator (elevator in [-30, 15], variant ...)".
+    virtual std::string describe() const = 0;
+    virtual void compute() = 0;
+    // After compute: the outputs into dir (a staging folder), AUTO-07p's b., s. and d. files too
+    // where auto_files and the kind has them; one line saying what came out; the warnings.
+    virtual void write(const std::filesystem::path& dir, bool auto_files) const = 0;
+    virtual std::string summary() const = 0;
+    virtual std::vector<std::string> warnings() const = 0;
+    virtual std::vector<std::string> details() const { return {}; }  // lines printed under the summary
+    virtual const std::vector<std::string>& outside_physical_range() const = 0;
+};
+
+// A thesis run named by its kind and name.
+struct RunRef {
+    std::string kind, name;
+};
+
+class RunKind {
+public:
+    virtual ~RunKind() = default;
+    virtual std::string name() const = 0;        // the run file's "kind"
+    virtual std::string subcommand() const = 0;  // the f15check subcommand that executes it
+    virtual std::string folder() const = 0;      // where the thesis's files of the kind are, under the repository root
+    virtual std::string section() const = 0;     // its section of golden/baselines.json
+    virtual std::string outputs() const = 0;     // the report's folder of its outputs ("runs", "cycles", ...)
+
+    // A file of the kind; `dir` is where the files it starts from are. RunFileError naming the
+    // file and field when it is malformed.
+    virtual std::unique_ptr<PreparedRun> prepare(const nlohmann::json& doc, const std::string& source,
+                                                 const std::filesystem::path& dir) const = 0;
+
+    // The thesis's run NAME (with the current model edit): the runs it starts from (computed
+    // first), its result computed into the kind's cache (safe to call for independent runs from
+    // several threads; a failure is cached and rethrown), its outputs written from the cache, and
+    // what it pins in the baselines.
+    virtual std::vector<RunRef> starts_from(const std::string& name) const = 0;
+    virtual void compute(const std::string& name) const = 0;
+    virtual void write(const std::string& name, const std::filesystem::path& dir) const = 0;
+    virtual nlohmann::json baseline(const std::string& name) const = 0;
+    virtual void clear() const = 0;  // the cache
+};
+
+// The kinds, in the order their runs are listed (equilibrium, periodic, two_parameter, simulation).
+const std::vector<const RunKind*>& run_kinds();
+// The kind of a run document: its schema checked first, then its "kind" looked up; RunFileError
+// naming the file and the allowed kinds when there is no such kind.
+const RunKind& run_kind_of(const nlohmann::json& doc, const std::string& source);
+const RunKind& run_kind(const std::string& name);  // std::logic_error when not registered
+
+// The thesis's runs of a kind (their files' names without .json, sorted).
+std::vector<std::string> thesis_names(const RunKind& kind);
+
+// Computes every thesis run of every kind into the caches, independent runs on up to `threads`
+// threads: a run starts once the runs it starts from are done, each run computes on one thread
+// alone, so every result has the bits a one-thread computation gives (checks/tests: the
+// determinism test). Failures are cached, as when computed one at a time. `kinds`: only the
+// runs of these kinds (and those they start from); empty: all.
+void compute_thesis_runs(int threads, const std::vector<std::string>& kinds = {});
+// The threads the report and drift use: F15_JOBS if set (>= 1), else the machine's cores.
+int default_jobs();
+
+}  // namespace f15::golden

@@ -1,0 +1,92 @@
+// Kind "equilibrium": a branch of equilibria continued in one parameter, with the branches met
+// at its branch points (f15/aircraft/equilibrium_run.hpp; outputs in run_output.hpp).
+#include "kinds.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include "f15/aircraft/auto_format.hpp"
+#include "f15/aircraft/equilibrium_run.hpp"
+#include "f15/aircraft/run_output.hpp"
+#include "f15/golden/baselines.hpp"
+#include "f15/golden/thesis_runs.hpp"
+#include "thesis_cache.hpp"
+
+namespace f15::golden {
+namespace {
+
+ThesisCache<aircraft::RunResult>& cache() {
+    static ThesisCache<aircraft::RunResult> c;
+    return c;
+}
+
+class EquilibriumRun final : public PreparedRun {
+public:
+    explicit EquilibriumRun(aircraft::RunSpec spec) : spec_(std::move(spec)) {}
+    std::string describe() const override {
+        return spec_.name + " (" + std::string(model::kParamNames[spec_.parameter]) + " in [" + number(spec_.range_min) + ", " +
+               number(spec_.range_max) + "], variant " + spec_.variant.name + ")";
+    }
+    void compute() override { result_ = aircraft::run_equilibrium(spec_); }
+    void write(const std::filesystem::path& dir, bool auto_files) const override {
+        aircraft::write_run_outputs(result_, dir);
+        if (auto_files) aircraft::write_auto_files(aircraft::auto_files(result_), spec_.name, dir);
+    }
+    std::string summary() const override {
+        int specials = 0;
+        for (const auto& b : result_.branches) specials += static_cast<int>(b.branch.special.size());
+        return std::to_string(result_.branches.size()) + " branches, " + std::to_string(result_.total_points()) + " points, " +
+               std::to_string(specials) + " special points in " + number(result_.wall_seconds) + " s";
+    }
+    std::vector<std::string> warnings() const override {
+        std::vector<std::string> w;
+        for (const auto& b : result_.branches) {
+            if (b.branch.failed) w.push_back("branch '" + b.origin + "' stopped: " + b.branch.stop_reason);
+            for (const auto& x : b.branch.warnings) w.push_back("branch '" + b.origin + "': " + x);
+        }
+        return w;
+    }
+    const std::vector<std::string>& outside_physical_range() const override { return spec_.outside_physical_range; }
+
+private:
+    aircraft::RunSpec spec_;
+    aircraft::RunResult result_;
+};
+
+class EquilibriumKind final : public RunKind {
+public:
+    std::string name() const override { return "equilibrium"; }
+    std::string subcommand() const override { return "run"; }
+    std::string folder() const override { return "checks/f15/runs"; }
+    std::string section() const override { return "equilibria"; }
+    std::string outputs() const override { return "runs"; }
+    std::unique_ptr<PreparedRun> prepare(const nlohmann::json& doc, const std::string& source,
+                                         const std::filesystem::path&) const override {
+        return std::make_unique<EquilibriumRun>(aircraft::parse_run(doc, source));
+    }
+    std::vector<RunRef> starts_from(const std::string&) const override { return {}; }
+    void compute(const std::string& name) const override { thesis_run(name); }
+    void write(const std::string& name, const std::filesystem::path& dir) const override {
+        const auto& r = thesis_run(name);
+        aircraft::write_run_outputs(r, dir);
+        aircraft::write_auto_files(aircraft::auto_files(r), name, dir);
+    }
+    nlohmann::json baseline(const std::string& name) const override { return equilibrium_baseline(thesis_run(name)); }
+    void clear() const override { cache().clear(); }
+};
+
+}  // namespace
+
+const RunKind& equilibrium_kind() {
+    static const EquilibriumKind k;
+    return k;
+}
+
+const aircraft::RunResult& thesis_run(const std::string& name) {
+    return cache().get(name, [&] {
+        auto spec = aircraft::read_run_file(thesis_file(equilibrium_kind(), name));
+        if (model_edit()) model_edit()(spec.variant);
+        return aircraft::run_equilibrium(spec);
+    });
+}
+
+}  // namespace f15::golden

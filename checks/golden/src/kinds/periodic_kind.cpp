@@ -1,0 +1,100 @@
+// Kind "periodic": a family of periodic orbits started at a Hopf point of an equilibrium run, at
+// a PD or BPC of another periodic run, or from a simulation's limit cycle
+// (f15/aircraft/cycle_run.hpp; outputs in cycle_output.hpp).
+#include "kinds.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include "f15/aircraft/auto_format.hpp"
+#include "f15/aircraft/cycle_output.hpp"
+#include "f15/aircraft/cycle_run.hpp"
+#include "f15/golden/baselines.hpp"
+#include "f15/golden/thesis_runs.hpp"
+#include "thesis_cache.hpp"
+
+namespace f15::golden {
+namespace {
+
+ThesisCache<aircraft::CycleRunResult>& cache() {
+    static ThesisCache<aircraft::CycleRunResult> c;
+    return c;
+}
+
+class PeriodicRun final : public PreparedRun {
+public:
+    explicit PeriodicRun(aircraft::CycleRunSpec spec) : spec_(std::move(spec)) {}
+    std::string describe() const override {
+        const std::string from = spec_.parent ? "the " + spec_.start.type_name + " point of " + spec_.start.run
+                                              : "the Hopf point of " + spec_.equilibrium.name;
+        return spec_.name + " (cycles from " + from + " near " + std::string(model::kParamNames[spec_.equilibrium.parameter]) + " = " +
+               number(spec_.start.near) + ", NTST " + std::to_string(spec_.settings.ntst) + ", NCOL " +
+               std::to_string(spec_.settings.ncol) + ")";
+    }
+    void compute() override { result_ = aircraft::run_cycles(spec_); }
+    void write(const std::filesystem::path& dir, bool auto_files) const override {
+        aircraft::write_cycle_outputs(result_, dir);
+        if (auto_files) aircraft::write_auto_files(aircraft::auto_files(result_), spec_.name, dir);
+    }
+    std::string summary() const override {
+        const bool hopf = !spec_.parent;
+        return std::to_string(result_.family.orbits.size()) + " orbits from " + (hopf ? "the Hopf" : "the " + spec_.start.type_name) +
+               " point at " + std::string(model::kParamNames[spec_.equilibrium.parameter]) + " = " +
+               number(hopf ? result_.hopf.lambda : result_.start_point.orbit.lambda) + ", " +
+               std::to_string(result_.family.special.size()) + " special points in " + number(result_.wall_seconds) + " s";
+    }
+    std::vector<std::string> warnings() const override {
+        if (!result_.family.failed) return {};
+        return {"the family stopped: " + result_.family.stop_reason};
+    }
+    const std::vector<std::string>& outside_physical_range() const override { return spec_.outside_physical_range; }
+
+private:
+    aircraft::CycleRunSpec spec_;
+    aircraft::CycleRunResult result_;
+};
+
+class PeriodicKind final : public RunKind {
+public:
+    std::string name() const override { return "periodic"; }
+    std::string subcommand() const override { return "run"; }
+    std::string folder() const override { return "checks/f15/runs"; }
+    std::string section() const override { return "cycles"; }
+    std::string outputs() const override { return "cycles"; }
+    std::unique_ptr<PreparedRun> prepare(const nlohmann::json& doc, const std::string& source,
+                                         const std::filesystem::path& dir) const override {
+        return std::make_unique<PeriodicRun>(aircraft::parse_cycle_run(doc, source, dir));
+    }
+    std::vector<RunRef> starts_from(const std::string& name) const override {
+        const auto spec = aircraft::read_cycle_run_file(thesis_file(*this, name));
+        std::vector<RunRef> refs{{"equilibrium", spec.equilibrium_run()}};
+        if (spec.parent) refs.push_back({"periodic", spec.start.run});
+        return refs;
+    }
+    void compute(const std::string& name) const override { thesis_cycles(name); }
+    void write(const std::string& name, const std::filesystem::path& dir) const override {
+        const auto& r = thesis_cycles(name);
+        aircraft::write_cycle_outputs(r, dir);
+        aircraft::write_auto_files(aircraft::auto_files(r), name, dir);
+    }
+    nlohmann::json baseline(const std::string& name) const override { return cycle_baseline(thesis_cycles(name)); }
+    void clear() const override { cache().clear(); }
+};
+
+}  // namespace
+
+const RunKind& periodic_kind() {
+    static const PeriodicKind k;
+    return k;
+}
+
+const aircraft::CycleRunResult& thesis_cycles(const std::string& name) {
+    return cache().get(name, [&] {
+        const auto spec = aircraft::read_cycle_run_file(thesis_file(periodic_kind(), name));
+        const auto& equilibria = thesis_run(spec.equilibrium_run());
+        // A family started at another's PD or BPC reuses that family, computed once.
+        const aircraft::CycleRunResult* parent = spec.parent ? &thesis_cycles(spec.start.run) : nullptr;
+        return aircraft::run_cycles(spec, equilibria, parent);
+    });
+}
+
+}  // namespace f15::golden
