@@ -5,7 +5,7 @@ add_library(f15_aircraft STATIC
   src/run_output.cpp src/atomic_file.cpp src/simulation.cpp src/json_schema.cpp
   src/cycle_run_file.cpp src/cycle_run.cpp src/cycle_output.cpp
   src/two_parameter_problem.cpp src/curve_run_file.cpp src/curve_run.cpp src/curve_output.cpp
-  src/output_folder.cpp src/interrupt_cleanup.cpp src/auto_format.cpp src/physical_range.cpp src/work_limits.cpp)
+  src/output_folder.cpp src/interrupt_cleanup.cpp src/auto_format.cpp src/settled_orbit.cpp src/physical_range.cpp src/work_limits.cpp)
 target_include_directories(f15_aircraft PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(f15_aircraft PUBLIC f15_engine f15_model f15_reference nlohmann_json::nlohmann_json Boost::headers
                                    PRIVATE valijson)

@@ -90,6 +90,7 @@ target_compile_definitions(f15_golden_tests PRIVATE F15_SOURCE_DIR="${CMAKE_SOUR
 # The simulator against the analysis, its convergence study and determinism.
 set(F15_CHECK_LIBS f15_aircraft)
 f15_add_checks(f15_simulation_tests simulation simulation_consistency.cpp)
+target_compile_definitions(f15_simulation_tests PRIVATE F15_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # The validation report: complete, well-formed, AUTO files consistent with the JSON.
 set(F15_CHECK_LIBS f15_reports)

@@ -9,7 +9,9 @@
 #include <cmath>
 #include <iostream>
 
+#include "f15/aircraft/cycle_run.hpp"
 #include "f15/aircraft/equilibrium_problem.hpp"
+#include "f15/aircraft/settled_orbit.hpp"
 #include "f15/aircraft/simulation.hpp"
 #include "f15/engine/continuation.hpp"
 #include "f15/model/domain.hpp"
@@ -192,4 +194,43 @@ TEST_CASE("past alpha 90 deg only when allowed, and every step there is flagged"
     }
     CHECK(r.alpha_max > 90);
     CHECK(r.alpha_max <= 110);
+}
+
+TEST_CASE("the wing rock a simulation settles on is a stable periodic orbit of the collocation, with its period and extent",
+          "[simulation]") {
+    // examples/wing_rock_from_simulation.json: the anti-spin rudder recovery's wing rock as the
+    // start of a cycle family (start.type limit_cycle).
+    auto spec = aircraft::read_cycle_run_file(std::string(F15_SOURCE_DIR) + "/examples/wing_rock_from_simulation.json");
+    REQUIRE(spec.simulation);
+    spec.settings.max_points = 2;  // the first orbit is what is checked
+    const auto settled = aircraft::settled_orbit(aircraft::simulate(*spec.simulation), 200);
+    const auto r = aircraft::run_cycles(spec);
+    REQUIRE_FALSE(r.family.orbits.empty());
+    const auto& first = r.family.orbits.front();
+    // Corrected at the simulation's final rudder, then again after the mesh adapts to it: each
+    // correction stops within newton_tolerance (1 + |x|_inf) = 1e-10 x 64 of its root (measured:
+    // 2.5e-8 from the rudder set); 1e-6 deg is still far below any reading of the rudder.
+    CHECK(std::abs(first.lambda - settled.params[model::kRudderDeg]) < 1e-6);
+    CHECK(first.stability.unstable == 0);  // the simulation settled on it, so it attracts
+    // The period the simulation's alpha maxima give (parabolas through grid points 0.05 s apart:
+    // a few ms), and the extent of alpha over the last simulated cycle (the grid's 0.05 s misses
+    // the extremes by at most |alpha''| dt^2 / 8, about 0.02 deg at 12.7 deg peak to trough and
+    // a 2.6 s period).
+    CHECK(std::abs(first.period - settled.period) < 0.01);
+    double lo = 1e9, hi = -1e9;
+    for (const auto& x : settled.samples) lo = std::min(lo, x[model::kAlphaDeg]), hi = std::max(hi, x[model::kAlphaDeg]);
+    const auto& nodes = first.profile.nodes;
+    CHECK(std::abs(nodes.row(model::kAlphaDeg).maxCoeff() - hi) < 0.05);
+    CHECK(std::abs(nodes.row(model::kAlphaDeg).minCoeff() - lo) < 0.05);
+    std::cout << "[simulation] settled wing rock: period " << settled.period << " s (collocation " << first.period << "), alpha "
+              << lo << ".." << hi << " (collocation " << nodes.row(model::kAlphaDeg).minCoeff() << ".."
+              << nodes.row(model::kAlphaDeg).maxCoeff() << ")\n";
+}
+
+TEST_CASE("a limit_cycle start from a simulation that settles on no limit cycle says so", "[simulation]") {
+    auto spec = aircraft::read_cycle_run_file(std::string(F15_SOURCE_DIR) + "/examples/wing_rock_from_simulation.json");
+    auto simulation = *spec.simulation;
+    simulation.duration = 20.0;  // the limit_cycle event comes at 35.2 s
+    spec.simulation = std::make_shared<const aircraft::SimulationSpec>(simulation);
+    CHECK_THROWS_WITH(aircraft::run_cycles(spec), Catch::Contains("the simulation reports no limit cycle"));
 }

@@ -80,15 +80,21 @@ public:
     CycleFamily run(const std::vector<Vector>& samples, double period, double lambda);
     // Every start ends here: the first orbit corrected from the predictor on the hyperplane
     // orthogonal to t (phase relative to ref), the mesh adapted to it, then the driver.
+    // born: the family starts at a Hopf point, its first orbit just born; other starts (PD, BPC,
+    // a given orbit) begin at full size.
     CycleFamily continue_from(const Vector& predictor, const Vector& t, const Vector& ref, double start_lambda,
-                              const char* failure) {
+                              const char* failure, bool born = false) {
         const auto c0 = correct(predictor, t, ref);
         if (!c0) throw ConvergenceError(failure);
         family_.newton_iterations += c0->iterations;
         CyclePoint a = evaluate(*c0, t);
         family_.first_shift = a.x[iL()] - start_lambda;
         remesh(a);
-        size0_ = orbit_size(profile_of(a.x), cs_);
+        // The size below which an orbit counts as shrinking back to an equilibrium: a family born
+        // at a Hopf point returning below its first orbit's size; from a full-size start, below a
+        // twentieth of it (the wing-rock orbits a simulation settles on shrink to a Hopf point of
+        // their own, where they end: measured on examples/wing_rock_from_simulation.json).
+        size0_ = (born ? 1.0 : 0.05) * orbit_size(profile_of(a.x), cs_);
         D(*this, s_).run(std::move(a));
         family_.factorizations = factorizations_;
         family_.corrected_orbits = corrected_;
@@ -371,7 +377,7 @@ private:
 
     // Set by scan when the family runs into a Hopf point (an orbit of zero amplitude).
     std::optional<CyclePoint> hopf_end_;
-    double size0_ = 0.0;
+    double size0_ = 0.0;  // the size of an orbit just born at a Hopf point (continue_from)
     mutable int factorizations_ = 0, corrected_ = 0;  // the work, for CycleFamily
     int since_remesh_ = 0;
 
@@ -554,7 +560,7 @@ CycleFamily CycleFamilyProblem::run(const HopfStart& hb) {
         family_.predicted_shift = -zz * hb.omega * hb.lyapunov1 / family_.dRe_dlambda;
     Vector x_pred = x0 + ds0 * t0;
     x_pred[iL()] += family_.predicted_shift;
-    return continue_from(x_pred, t0, x_pred, hb.lambda, "the first periodic orbit from the Hopf point did not converge");
+    return continue_from(x_pred, t0, x_pred, hb.lambda, "the first periodic orbit from the Hopf point did not converge", true);
 }
 
 CycleFamily CycleFamilyProblem::run(const Orbit& pd) {

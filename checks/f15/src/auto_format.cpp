@@ -326,7 +326,12 @@ AutoFiles auto_files(const aircraft::CycleRunResult& r) {
                      s.fast_iterations, {p + 1, 11}};
     sec.column_names = state_columns(("PAR(" + std::to_string(p + 1) + ")").c_str(), true);
     sec.column_names.push_back(column_name("PERIOD", 5));
-    sec.origin = "cycles from the Hopf point at PAR(" + std::to_string(p + 1) + ") = " + printf_text("%.10g", r.hopf.lambda);
+    const std::string at = " at PAR(" + std::to_string(p + 1) + ") = ";
+    sec.origin = r.spec.parent       ? "cycles from the " + r.spec.start.type_name + " point of " + r.spec.start.run + at +
+                                           printf_text("%.10g", r.start_point.orbit.lambda)
+                 : r.spec.simulation ? "cycles from the limit cycle of the simulation " + r.spec.start.run + at +
+                                           printf_text("%.10g", r.start_point.orbit.lambda)
+                                     : "cycles from the Hopf point" + at + printf_text("%.10g", r.hopf.lambda);
     sec.stop_reason = r.family.stop_reason;
     sec.failed = r.family.failed;
     auto row = [&](const engine::Orbit& o, int type, const std::string& note) {

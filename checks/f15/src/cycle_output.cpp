@@ -52,13 +52,17 @@ json orbits_json(const CycleRunResult& r) {
               {"stop_reason", r.family.stop_reason},
               {"failed", r.family.failed},
               {"orbits", orbits}};
-    // Where the family starts: its Hopf point, or the parent family's PD or BPC (with "hopf" then
-    // the parent's own Hopf point).
+    // Where the family starts: its Hopf point, the parent family's PD or BPC (with "hopf" then
+    // the parent's own Hopf point), or a simulation's limit cycle (no Hopf point: "hopf" null).
     if (r.spec.parent)
         j["start"] = {{"type", r.spec.start.type_name}, {"run", r.spec.start.run}, {"parameter", r.start_point.orbit.lambda},
                       {"period", r.start_point.orbit.period}, {"side", r.spec.start.side}};
+    else if (r.spec.simulation)
+        j["start"] = {{"type", "limit_cycle"}, {"simulation", r.spec.start.run}, {"parameter", r.start_point.orbit.lambda},
+                      {"period", r.start_point.orbit.period}};
     else
         j["start"] = {{"type", "HB"}, {"run", r.spec.start.run}, {"parameter", r.hopf.lambda}};
+    if (r.spec.equilibrium_run().empty()) j["hopf"] = nullptr;
     // Only when a run file opted in to values beyond the physical ranges (physical_range.hpp).
     if (!r.spec.outside_physical_range.empty()) j["outside_physical_range"] = r.spec.outside_physical_range;
     return j;

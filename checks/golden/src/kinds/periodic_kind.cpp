@@ -24,8 +24,9 @@ class PeriodicRun final : public PreparedRun {
 public:
     explicit PeriodicRun(aircraft::CycleRunSpec spec) : spec_(std::move(spec)) {}
     std::string describe() const override {
-        const std::string from = spec_.parent ? "the " + spec_.start.type_name + " point of " + spec_.start.run
-                                              : "the Hopf point of " + spec_.equilibrium.name;
+        const std::string from = spec_.parent       ? "the " + spec_.start.type_name + " point of " + spec_.start.run
+                                 : spec_.simulation ? "the limit cycle of the simulation " + spec_.start.run
+                                                    : "the Hopf point of " + spec_.equilibrium.name;
         return spec_.name + " (cycles from " + from + " near " + std::string(model::kParamNames[spec_.equilibrium.parameter]) + " = " +
                number(spec_.start.near) + ", NTST " + std::to_string(spec_.settings.ntst) + ", NCOL " +
                std::to_string(spec_.settings.ncol) + ")";
@@ -36,9 +37,10 @@ public:
         if (auto_files) aircraft::write_auto_files(aircraft::auto_files(result_), spec_.name, dir);
     }
     std::string summary() const override {
-        const bool hopf = !spec_.parent;
-        return std::to_string(result_.family.orbits.size()) + " orbits from " + (hopf ? "the Hopf" : "the " + spec_.start.type_name) +
-               " point at " + std::string(model::kParamNames[spec_.equilibrium.parameter]) + " = " +
+        const bool hopf = !spec_.parent && !spec_.simulation;
+        const std::string from = hopf ? "the Hopf point" : spec_.simulation ? "the limit cycle" : "the " + spec_.start.type_name + " point";
+        return std::to_string(result_.family.orbits.size()) + " orbits from " + from + " at " +
+               std::string(model::kParamNames[spec_.equilibrium.parameter]) + " = " +
                number(hopf ? result_.hopf.lambda : result_.start_point.orbit.lambda) + ", " +
                std::to_string(result_.family.special.size()) + " special points in " + number(result_.wall_seconds) + " s";
     }
@@ -66,7 +68,8 @@ public:
     }
     std::vector<RunRef> starts_from(const std::string& name) const override {
         const auto spec = aircraft::read_cycle_run_file(thesis_file(*this, name));
-        std::vector<RunRef> refs{{"equilibrium", spec.equilibrium_run()}};
+        std::vector<RunRef> refs;
+        if (!spec.equilibrium_run().empty()) refs.push_back({"equilibrium", spec.equilibrium_run()});
         if (spec.parent) refs.push_back({"periodic", spec.start.run});
         return refs;
     }
@@ -87,13 +90,29 @@ const RunKind& periodic_kind() {
     return k;
 }
 
+namespace {
+// The model edit applied where a chain of starts begins at a simulation (a chain that begins at
+// an equilibrium run takes the edit with that run's cached result).
+aircraft::CycleRunSpec edited(aircraft::CycleRunSpec spec) {
+    if (!model_edit() || !spec.equilibrium_run().empty()) return spec;
+    model_edit()(spec.equilibrium.variant);
+    if (spec.simulation) {
+        auto simulation = *spec.simulation;
+        model_edit()(simulation.variant);
+        spec.simulation = std::make_shared<const aircraft::SimulationSpec>(std::move(simulation));
+    }
+    if (spec.parent) spec.parent = std::make_shared<const aircraft::CycleRunSpec>(edited(*spec.parent));
+    return spec;
+}
+}  // namespace
+
 const aircraft::CycleRunResult& thesis_cycles(const std::string& name) {
     return cache().get(name, [&] {
-        const auto spec = aircraft::read_cycle_run_file(thesis_file(periodic_kind(), name));
-        const auto& equilibria = thesis_run(spec.equilibrium_run());
+        const auto spec = edited(aircraft::read_cycle_run_file(thesis_file(periodic_kind(), name)));
+        const std::string run = spec.equilibrium_run();
         // A family started at another's PD or BPC reuses that family, computed once.
         const aircraft::CycleRunResult* parent = spec.parent ? &thesis_cycles(spec.start.run) : nullptr;
-        return aircraft::run_cycles(spec, equilibria, parent);
+        return aircraft::run_cycles(spec, run.empty() ? aircraft::RunResult{} : thesis_run(run), parent);
     });
 }
 

@@ -12,7 +12,14 @@
 //        the branch point of cycles (BPC: the other family, on the given side, default +1) or
 //        the period doubling (PD: the family of twice the period) of the periodic run NAME
 //        nearest "near", continued in the same parameter (that run's range by default)
-//   "range": [-30, 15],                  optional: parameter bounds (default: the run's)
+//   "start": {"type": "limit_cycle", "simulation": "../simulations/spin_rudder_antispin.json",
+//             "parameter": "rudder", "direction": "decreasing"},
+//        the orbit the simulation (PATH relative to this file's folder) settled on after its
+//        limit_cycle event (settled_orbit.hpp), continued in the parameter named, from its
+//        value at the end of the simulation, in the direction given; the held parameters and
+//        the variant are the simulation's
+//   "range": [-30, 15],                  optional: parameter bounds (default: the run's; for a
+//                                        limit_cycle start the parameter's physical range)
 //   "settings": {"ntst": 40, "ncol": 4, "ds", "ds_min", "ds_max", "max_points", "period_max",
 //                "adapt_every"}          optional
 // }
@@ -24,6 +31,7 @@
 
 #include "f15/aircraft/equilibrium_run.hpp"
 #include "f15/aircraft/run_file.hpp"
+#include "f15/aircraft/simulation.hpp"
 #include "f15/engine/periodic_continuation.hpp"
 
 namespace f15::aircraft {
@@ -32,13 +40,19 @@ struct CycleRunSpec {
     std::string source;
     std::string name, description;
     std::vector<std::string> claims;
-    SpecialPointRef start;      // start.type_name is HB, PD or BPC
-    RunSpec equilibrium;        // the run the first Hopf point comes from (its variant and parameter)
+    SpecialPointRef start;      // start.type_name is HB, PD, BPC or limit_cycle (start.run: the simulation's name)
+    // The run the first Hopf point comes from (its variant and parameter); for a limit_cycle start
+    // the problem the simulation's orbit lives in (variant, parameter, its final parameters),
+    // with no run to compute.
+    RunSpec equilibrium;
+    std::shared_ptr<const SimulationSpec> simulation;  // a limit_cycle start's simulation
+    int direction = +1;                                // a limit_cycle start's: sign of d parameter / ds
     // PD and BPC starts: the periodic run whose special point the family starts from (its own
     // start may be another periodic run's point, down to a Hopf point of `equilibrium`).
     std::shared_ptr<const CycleRunSpec> parent;
-    // The name of the equilibrium run the chain of starts begins at.
-    const std::string& equilibrium_run() const { return parent ? parent->equilibrium_run() : start.run; }
+    // The name of the equilibrium run the chain of starts begins at ("" when it begins at a
+    // simulation's limit cycle).
+    std::string equilibrium_run() const { return parent ? parent->equilibrium_run() : simulation ? "" : start.run; }
     double range_min = 0.0, range_max = 0.0;
     engine::CycleSettings settings;
     std::vector<std::string> outside_physical_range;  // fields beyond their physical range (opted in)
@@ -63,11 +77,14 @@ struct CycleRunResult {
 
 // Runs the equilibrium run, picks its Hopf point nearest spec.start.near and continues the
 // cycles (PD and BPC starts: runs the parent family first and starts from its point of that
-// type nearest spec.start.near). Throws RunFileError when there is no such point near that
-// value, and engine::ConvergenceError when the first orbit does not converge.
+// type nearest spec.start.near; limit_cycle starts: integrates the simulation and starts from
+// its settled orbit). Throws RunFileError when there is no such point near that value,
+// std::runtime_error when the simulation settles on no limit cycle, and
+// engine::ConvergenceError when the first orbit does not converge.
 CycleRunResult run_cycles(const CycleRunSpec& spec);
-// The same from an equilibrium run already computed (the report and the golden checks share it),
-// and for a PD or BPC start from the parent family already computed (nullptr: computed here).
+// The same from an equilibrium run already computed (the report and the golden checks share it;
+// unused when the chain begins at a simulation), and for a PD or BPC start from the parent
+// family already computed (nullptr: computed here).
 CycleRunResult run_cycles(const CycleRunSpec& spec, const RunResult& equilibria, const CycleRunResult* parent = nullptr);
 
 }  // namespace f15::aircraft
