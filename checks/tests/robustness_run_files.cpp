@@ -254,7 +254,7 @@ TEST_CASE("malformed periodic-orbit run files are rejected with the field named,
     const std::string hb = R"({"run": "spin_elevator", "type": "HB", "near": -15.8})";
     const std::vector<BesideCase> cases = {
         {"missing start", cycles(""), "start: missing"},
-        {"start type not HB", cycles(R"({"run": "spin_elevator", "type": "LP", "near": -15.8})"), "start.type: \"LP\" is not allowed (allowed: HB, PD, BPC)"},
+        {"start type not HB", cycles(R"({"run": "spin_elevator", "type": "LP", "near": -15.8})"), "start.type: \"LP\" is not allowed (allowed: HB, PD, BPC, limit_cycle)"},
         {"side on a Hopf start", cycles(R"({"run": "spin_elevator", "type": "HB", "near": -15.8, "side": 1})"), "start.side: applies only to a BPC start"},
         {"side neither +1 nor -1", cycles(R"({"run": "spin_elevator", "type": "BPC", "near": -15.8, "side": 2})"), "start.side: "},
         {"PD start from an equilibrium run", cycles(R"({"run": "spin_elevator", "type": "PD", "near": -15.8})"),
@@ -278,6 +278,19 @@ TEST_CASE("malformed periodic-orbit run files are rejected with the field named,
          "start.run: the equilibrium run cannot be used: "},
         {"start run names a periodic file: the kind is named", cycles(R"({"run": "in", "type": "HB", "near": -15.8})"),
          "kind: \"periodic\" is not an equilibrium run"},
+        {"limit_cycle start without direction", cycles(R"({"type": "limit_cycle", "simulation": "s.json", "parameter": "rudder"})"),
+         "start.direction: missing"},
+        {"limit_cycle start from a missing simulation",
+         cycles(R"({"type": "limit_cycle", "simulation": "nope.json", "parameter": "rudder", "direction": "decreasing"})"),
+         "start.simulation: no simulation file"},
+        {"limit_cycle start from an equilibrium run file",
+         cycles(R"({"type": "limit_cycle", "simulation": "spin_elevator.json", "parameter": "rudder", "direction": "decreasing"})"),
+         "start.simulation: the simulation cannot be used: "},
+        {"limit_cycle start in an unknown parameter",
+         cycles(R"({"type": "limit_cycle", "simulation": "spin_elevator.json", "parameter": "flaps", "direction": "decreasing"})"),
+         "start.simulation: the simulation cannot be used: "},
+        {"limit_cycle start with a run field", cycles(R"({"type": "limit_cycle", "run": "spin_elevator", "near": 1})"),
+         "unknown field (allowed: direction, parameter, simulation, type)"},
     };
     expect_rejected_beside_spin_elevator(cases);
 }

@@ -98,7 +98,7 @@ CycleRunSpec parse_cycle_run(const json& doc, const std::string& source, const s
         read_family_settings(r, doc, s);
         return s;
     }
-    s.start = read_special_point_ref(r, doc, {"HB", "PD", "BPC"});
+    s.start = read_special_point_ref(r, doc, {"HB", "PD", "BPC", "limit_cycle"});  // limit_cycle: above
     const std::filesystem::path start_file = dir / (s.start.run + ".json");
     std::error_code ec;  // a name the file system refuses (too long, say) is just not there
     const bool periodic_start = s.start.type_name != "HB";
