@@ -4,12 +4,27 @@
 //   jacobian       FastModel::rhs_and_jacobians (F, dF/dU and dF/dPAR in one pass)
 // After the benchmarks, a summary prints ns per evaluation (median and fastest repetition) and the
 // ratios against the issue's targets: reference/fast >= 20, Jacobian/fast <= 4; then the same
-// states at zero thrust vectoring.
+// states at zero thrust vectoring; then instructions per evaluation of the three (issue 19: the
+// fast RHS in at most 900 where the batch runs in AVX), which do not depend on the machine's load.
+//
+// Instructions are counted by the hardware counter (perf_event_open, PERF_COUNT_HW_INSTRUCTIONS,
+// user space only) where the kernel gives one; in a virtual machine it often does not, and the
+// summary says so. callgrind counts them anywhere: tools/count-instructions.sh runs the dedicated
+// benchmarks instructions/fast_rhs, instructions/jacobian and instructions/reference_rhs (left out
+// of a run without --benchmark_filter) under it, collecting only the functions count_fast_rhs,
+// count_jacobian and count_reference_rhs: kCountRounds passes over the sample, after one pass not
+// counted (first calls resolve libmvec's symbols and the instruction sets).
 #include <benchmark/benchmark.h>
+#include <linux/perf_event.h>
+#include <sys/ioctl.h>
+#include <sys/syscall.h>
 
 #include <algorithm>
 #include <array>
+#include <cerrno>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <map>
 #include <random>
 #include <string>
@@ -97,6 +112,133 @@ const Sample& sample_zero_vectoring() {
     return s;
 }
 
+constexpr int kCountRounds = 50;  // passes over the sample whose instructions are counted
+constexpr long kCountedEvaluations = long(kCountRounds) * kSampleSize;
+
+}  // namespace
+
+// The evaluations whose instructions are counted: one function per form, not inlined nor cloned,
+// with C names, so that callgrind can collect exactly them (--toggle-collect=count_fast_rhs):
+// kCountRounds passes over the sample. The pass before, not counted, is warm_up's.
+namespace {
+template <class Eval>
+[[gnu::always_inline]] inline void passes(int rounds, const Eval& eval) {
+    for (int r = 0; r < rounds; ++r)
+        for (int k = 0; k < kSampleSize; ++k) eval(k);
+}
+auto fast_rhs_eval(const model::FastModel& fast, const Sample& s) {
+    return [&](int k) {
+        auto f = fast.rhs(s.u[k], s.p[k]);
+        benchmark::DoNotOptimize(f);
+    };
+}
+auto jacobian_eval(const model::FastModel& fast, const Sample& s, model::Jacobians& jac) {
+    return [&](int k) {
+        auto f = fast.rhs_and_jacobians(s.u[k], s.p[k], jac);
+        benchmark::DoNotOptimize(f);
+        benchmark::DoNotOptimize(jac);
+    };
+}
+auto reference_rhs_eval(const Sample& s) {
+    return [&](int k) {
+        auto F = reference::FUNX<long double>(s.U[k], s.PAR[k], reference::Options{});
+        benchmark::DoNotOptimize(F);
+    };
+}
+// One pass not counted: first calls resolve libmvec's symbols and the instruction sets.
+[[gnu::noipa]] void warm_up(const model::FastModel& fast, const Sample& s) {
+    model::Jacobians jac;
+    passes(1, fast_rhs_eval(fast, s));
+    passes(1, jacobian_eval(fast, s, jac));
+    passes(1, reference_rhs_eval(s));
+}
+}  // namespace
+
+extern "C" [[gnu::noipa]] void count_fast_rhs(const model::FastModel& fast, const Sample& s) {
+    passes(kCountRounds, fast_rhs_eval(fast, s));
+}
+extern "C" [[gnu::noipa]] void count_jacobian(const model::FastModel& fast, const Sample& s) {
+    model::Jacobians jac;
+    passes(kCountRounds, jacobian_eval(fast, s, jac));
+}
+extern "C" [[gnu::noipa]] void count_reference_rhs(const Sample& s) { passes(kCountRounds, reference_rhs_eval(s)); }
+
+namespace {
+
+// The hardware instruction counter of this thread, user space only; unavailable where the kernel
+// (or the hypervisor beneath it) gives none, with the reason.
+class InstructionCounter {
+public:
+    InstructionCounter() {
+        perf_event_attr attr;
+        std::memset(&attr, 0, sizeof attr);
+        attr.size = sizeof attr;
+        attr.type = PERF_TYPE_HARDWARE;
+        attr.config = PERF_COUNT_HW_INSTRUCTIONS;
+        attr.disabled = 1;
+        attr.exclude_kernel = 1;
+        attr.exclude_hv = 1;
+        fd_ = static_cast<int>(syscall(SYS_perf_event_open, &attr, 0, -1, -1, 0));
+        if (fd_ < 0) reason_ = std::string("perf_event_open: ") + std::strerror(errno);
+    }
+    ~InstructionCounter() {
+        if (fd_ >= 0) close(fd_);
+    }
+    InstructionCounter(const InstructionCounter&) = delete;
+    InstructionCounter& operator=(const InstructionCounter&) = delete;
+
+    bool available() const { return fd_ >= 0; }
+    const std::string& reason() const { return reason_; }
+
+    // Runs f; the instructions retired meanwhile, or -1 (and the reason) if the counter gave none.
+    template <class F>
+    long long count(F&& f) {
+        if (fd_ < 0) {
+            f();  // counted by callgrind, when it runs this
+            return -1;
+        }
+        ioctl(fd_, PERF_EVENT_IOC_RESET, 0);
+        ioctl(fd_, PERF_EVENT_IOC_ENABLE, 0);
+        f();
+        ioctl(fd_, PERF_EVENT_IOC_DISABLE, 0);
+        long long n = -1;
+        if (read(fd_, &n, sizeof n) != static_cast<ssize_t>(sizeof n) || n <= 0) {
+            reason_ = "the instruction counter opened but counted nothing";
+            close(fd_);
+            fd_ = -1;
+            return -1;
+        }
+        return n;
+    }
+
+private:
+    int fd_ = -1;
+    std::string reason_;
+};
+
+InstructionCounter& instruction_counter() {
+    static InstructionCounter c;
+    return c;
+}
+
+// Instructions per evaluation of the three forms, by the counter: one pass first, not counted.
+struct InstructionCounts {
+    double fast_rhs = -1, jacobian = -1, reference_rhs = -1;
+};
+double per_evaluation(long long n) { return n < 0 ? -1.0 : double(n) / double(kCountedEvaluations); }
+double count_fast(const model::FastModel& fast, const Sample& s) {
+    warm_up(fast, s);
+    return per_evaluation(instruction_counter().count([&] { count_fast_rhs(fast, s); }));
+}
+double count_jac(const model::FastModel& fast, const Sample& s) {
+    warm_up(fast, s);
+    return per_evaluation(instruction_counter().count([&] { count_jacobian(fast, s); }));
+}
+double count_ref(const model::FastModel& fast, const Sample& s) {
+    warm_up(fast, s);
+    return per_evaluation(instruction_counter().count([&] { count_reference_rhs(s); }));
+}
+
 // Seconds per evaluation in the console's counters (the benchmark time is per 64 evaluations).
 void count_evaluations(benchmark::State& state) {
     state.counters["per_eval"] =
@@ -155,6 +297,25 @@ BENCHMARK(fast_rhs)->Unit(benchmark::kMicrosecond)->Repetitions(kRepetitions)->M
 BENCHMARK(jacobian)->Unit(benchmark::kMicrosecond)->Repetitions(kRepetitions)->MinTime(kMinTimeSeconds)->ComputeStatistics("min", minimum)->DisplayAggregatesOnly(true);
 BENCHMARK(reference_rhs_zero_vectoring)->Unit(benchmark::kMicrosecond)->Repetitions(kRepetitions)->MinTime(kMinTimeSeconds)->ComputeStatistics("min", minimum)->DisplayAggregatesOnly(true);
 BENCHMARK(fast_rhs_zero_vectoring)->Unit(benchmark::kMicrosecond)->Repetitions(kRepetitions)->MinTime(kMinTimeSeconds)->ComputeStatistics("min", minimum)->DisplayAggregatesOnly(true);
+
+// The dedicated benchmarks of the instruction counts (tools/count-instructions.sh runs them under
+// callgrind): one pass not counted, then count_NAME once over kCountRounds passes. Where the
+// hardware counter exists they report its count per evaluation too.
+void record_count(benchmark::State& state, double per_eval) {
+    if (per_eval > 0) state.counters["instructions_per_eval"] = per_eval;
+    state.counters["evaluations"] = double(kCountedEvaluations);
+}
+template <double (*Count)(const model::FastModel&, const Sample&)>
+void instructions_of(benchmark::State& state) {
+    const model::FastModel fast;
+    for (auto _ : state) record_count(state, Count(fast, sample()));
+}
+void instructions_fast_rhs(benchmark::State& state) { instructions_of<count_fast>(state); }
+void instructions_jacobian(benchmark::State& state) { instructions_of<count_jac>(state); }
+void instructions_reference_rhs(benchmark::State& state) { instructions_of<count_ref>(state); }
+BENCHMARK(instructions_fast_rhs)->Name("instructions/fast_rhs")->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(instructions_jacobian)->Name("instructions/jacobian")->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(instructions_reference_rhs)->Name("instructions/reference_rhs")->Iterations(1)->Unit(benchmark::kMillisecond);
 
 // The console reporter, also keeping each benchmark's real and CPU time per iteration: the
 // "median" aggregate when there are repetitions, else the median of the runs it saw.
@@ -224,15 +385,45 @@ void print_summary(const char* clock, double ref_ns, double fast_ns, double jac_
                 ratio_jac_fast <= kTargetJacobianOverFast ? "met" : "NOT met");
 }
 
+// Instructions per evaluation by the hardware counter, or why there is none and how to count them.
+void print_instruction_counts() {
+    const Sample& s = sample();
+    const model::FastModel fast;
+    InstructionCounts n;
+    n.fast_rhs = count_fast(fast, s);
+    n.jacobian = count_jac(fast, s);
+    n.reference_rhs = count_ref(fast, s);
+    std::printf("\ninstructions per evaluation (the same %d states, %ld evaluations each; not load-dependent)\n",
+                kSampleSize, kCountedEvaluations);
+    if (n.fast_rhs <= 0 || n.jacobian <= 0 || n.reference_rhs <= 0) {
+        std::printf("hardware counter unavailable (%s; in a virtual machine the hypervisor often exposes none).\n"
+                    "Count them with callgrind instead: bash tools/count-instructions.sh [path/to/f15_bench]\n"
+                    "(valgrind --tool=callgrind --collect-atstart=no --toggle-collect=count_fast_rhs f15_bench\n"
+                    " --benchmark_filter=^instructions/fast_rhs$, then the collected Ir / %ld; likewise jacobian and\n"
+                    " reference_rhs)\n",
+                    instruction_counter().reason().c_str(), kCountedEvaluations);
+        return;
+    }
+    constexpr double kTargetFastInstructions = 900.0;  // issue 19, the AVX2 path
+    std::printf("%-8s %16s %12s %12s %15s %15s\n", "counter", "reference_rhs", "fast_rhs", "jacobian", "ratio_ref_fast",
+                "ratio_jac_fast");
+    std::printf("%-8s %16.1f %12.1f %12.1f %15.2f %15.2f   fast <= %.0f (AVX path): %s\n", "hw", n.reference_rhs,
+                n.fast_rhs, n.jacobian, n.reference_rhs / n.fast_rhs, n.jacobian / n.fast_rhs, kTargetFastInstructions,
+                n.fast_rhs <= kTargetFastInstructions ? "met" : "NOT met");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     // Repetitions of the benchmarks interleaved in random order, so that a slow spell of this
     // shared machine falls on all of them alike rather than on whichever ran then (the ratios are
     // what the summary judges). A flag given on the command line comes later and wins.
+    // The instruction-count benchmarks run only when a filter names them (tools/count-instructions.sh).
     std::vector<char*> args(argv, argv + argc);
     char interleave[] = "--benchmark_enable_random_interleaving=true";
+    char skip_counts[] = "--benchmark_filter=-^instructions/";
     args.insert(args.begin() + 1, interleave);
+    args.insert(args.begin() + 2, skip_counts);
     argc = static_cast<int>(args.size());
     argv = args.data();
     benchmark::Initialize(&argc, argv);
@@ -273,5 +464,6 @@ int main(int argc, char** argv) {
                                            std::tuple{"min", ref0_min.cpu_ns, fast0_min.cpu_ns}})
             std::printf("%-5s %16.1f %12.1f %12s %15.2f\n", clock, r / kSampleSize, f / kSampleSize, "", r / f);
     }
+    print_instruction_counts();
     return 0;
 }
