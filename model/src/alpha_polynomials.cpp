@@ -18,7 +18,25 @@ using Lanes4 = double __attribute__((vector_size(32)));
 
 }  // namespace
 
-AlphaPolynomials::AlphaPolynomials(const double* E) {
+namespace {
+using Isa = AlphaPolynomials::InstructionSet;
+using Block = AlphaPolynomials::Block;
+Isa widest_supported();
+void horner_all_avx512(const Block* blocks, double RAL, double* H);
+void horner_all_avx(const Block* blocks, double RAL, double* H);
+void horner_all_sse2(const Block* blocks, double RAL, double* H);
+void horner_all_with_slopes_avx512(const Block* blocks, const Block* slopes, double RAL, double* H, double* DH);
+void horner_all_with_slopes_avx(const Block* blocks, const Block* slopes, double RAL, double* H, double* DH);
+void horner_all_with_slopes_sse2(const Block* blocks, const Block* slopes, double RAL, double* H, double* DH);
+}  // namespace
+
+AlphaPolynomials::AlphaPolynomials(const double* E)
+    : kernel_(horner_all_sse2), slope_kernel_(horner_all_with_slopes_sse2) {
+    switch (widest_supported()) {
+        case Isa::avx512: kernel_ = horner_all_avx512, slope_kernel_ = horner_all_with_slopes_avx512; break;
+        case Isa::avx: kernel_ = horner_all_avx, slope_kernel_ = horner_all_with_slopes_avx; break;
+        case Isa::sse2: break;
+    }
     static_assert(kWidth * sizeof(double) == sizeof(Lanes8));
     blocks_.fill(Block{});  // unused lanes: zero polynomials about 0
     slope_blocks_.fill(Block{});
@@ -37,7 +55,6 @@ AlphaPolynomials::AlphaPolynomials(const double* E) {
 
 namespace {
 
-using Block = AlphaPolynomials::Block;
 constexpr int kBlocks = AlphaPolynomials::kBlocks;
 
 // A set of lanes (a block, or half a block) has its first lane's degree: the lanes are sorted by
@@ -54,9 +71,12 @@ template <class V>
 }
 
 // Horner on every set of lanes: h = c[n]; h = h * x + c[k] for k = n-1 .. 0, as the scalar
-// families compute c[k] + x * (...); the step k of all sets of degree > k side by side (unrolled,
-// the test is decided when compiling), so that the independent chains overlap. V: eight or four
-// lanes a set; Less = 1 for the slope blocks.
+// families compute c[k] + x * (...); one set's chain after the other (unrolled, the degrees are
+// known when compiling), each set's x and h in two registers and its result stored straight into
+// H. The out-of-order core overlaps the independent chains by itself: keeping every set's x and h
+// live at once, step k of all sets side by side, needed 32 vector registers (16 exist), spilled
+// them, and copied the results out through the stack (328 instructions an evaluation under AVX,
+// against 174 now). V: eight or four lanes a set; Less = 1 for the slope blocks.
 template <int Less, class V>
 [[gnu::always_inline]] inline void horner_blocks(const Block* blocks, double RAL, double* H) {
     constexpr int kLanes = sizeof(V) / sizeof(double), kPerBlock = AlphaPolynomials::kWidth / kLanes;
@@ -65,24 +85,20 @@ template <int Less, class V>
     // Lane s * kLanes of the coefficient row c[k] of set s's block.
     auto at = [](int s, const double(&row)[AlphaPolynomials::kWidth]) { return row + (s % kPerBlock) * kLanes; };
     auto degree = [](int s) { return s * kLanes < int(generated::kAlphaLaneCount) ? lane_degree(s * kLanes, Less) : 0; };
-    V x[kSets], h[kSets];
+#pragma GCC unroll 16
     for (int s = 0; s < kSets; ++s) {
         const Block& b = blocks[s / kPerBlock];
-        x[s] = RAL - load<V>(at(s, b.centre));
-        h[s] = load<V>(at(s, b.c[degree(s)]));
-    }
+        const V x = RAL - load<V>(at(s, b.centre));
+        V h = load<V>(at(s, b.c[degree(s)]));
 #pragma GCC unroll 16
-    for (int k = AlphaPolynomials::kMaxDegree - 1; k >= 0; --k) {
-#pragma GCC unroll 16
-        for (int s = 0; s < kSets; ++s) {
-            if (k < degree(s)) h[s] = h[s] * x[s] + load<V>(at(s, blocks[s / kPerBlock].c[k]));
+        for (int k = AlphaPolynomials::kMaxDegree - 1; k >= 0; --k) {
+            if (k < degree(s)) h = h * x + load<V>(at(s, b.c[k]));
         }
+        __builtin_memcpy(H + s * kLanes, &h, sizeof(V));
     }
-    for (int s = 0; s < kSets; ++s) __builtin_memcpy(H + s * kLanes, &h[s], sizeof(V));
 }
 
 // The same code compiled for AVX-512, AVX and the baseline (SSE2), chosen at run time.
-using Isa = AlphaPolynomials::InstructionSet;
 __attribute__((target("avx512f"))) void horner_all_avx512(const Block* blocks, double RAL, double* H) {
     horner_blocks<0, Lanes8>(blocks, RAL, H);
 }
@@ -138,12 +154,6 @@ void require_supported(Isa isa) {
 }  // namespace
 
 bool AlphaPolynomials::cpu_supports(InstructionSet isa) { return isa <= widest_supported(); }
-
-void AlphaPolynomials::evaluate(double RAL, double* H) const { run(widest_supported(), blocks_.data(), RAL, H); }
-
-void AlphaPolynomials::evaluate_with_slopes(double RAL, double* H, double* DH) const {
-    run(widest_supported(), blocks_.data(), slope_blocks_.data(), RAL, H, DH);
-}
 
 void AlphaPolynomials::evaluate(double RAL, double* H, InstructionSet isa) const {
     require_supported(isa);

@@ -32,9 +32,12 @@ public:
     explicit AlphaPolynomials(const double* E);
 
     // H[i] = lane i's polynomial at RAL (rad), for i < kAlphaLaneCount; DH[i] its derivative in
-    // RAL, as the families' _d forms compute it.
-    void evaluate(double RAL, double* H) const;
-    void evaluate_with_slopes(double RAL, double* H, double* DH) const;
+    // RAL, as the families' _d forms compute it. In the widest instruction set the CPU has,
+    // chosen once when constructed (an indirect call, inlined into the caller: no test per call).
+    void evaluate(double RAL, double* H) const { kernel_(blocks_.data(), RAL, H); }
+    void evaluate_with_slopes(double RAL, double* H, double* DH) const {
+        slope_kernel_(blocks_.data(), slope_blocks_.data(), RAL, H, DH);
+    }
 
     // The instruction sets the batch is compiled for; evaluate uses the widest the CPU has. All
     // give the same bits (plain multiplies and adds, never fused); the tests compare them. The
@@ -52,6 +55,8 @@ public:
 private:
     std::array<Block, kBlocks> blocks_;
     std::array<Block, kBlocks> slope_blocks_;  // the derivative polynomials, one degree less
+    void (*kernel_)(const Block*, double, double*);
+    void (*slope_kernel_)(const Block*, const Block*, double, double*, double*);
 };
 
 }  // namespace f15::model

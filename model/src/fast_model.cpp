@@ -19,6 +19,10 @@
 namespace f15::model {
 namespace {
 
+// Every step of an evaluation is inlined into its entry point (rhs, rhs_and_jacobians), so that
+// each is compiled once for the baseline and once for AVX2 (the AVX2 path, below).
+#define F15_INLINE [[gnu::always_inline]] inline
+
 using detail::Dual;
 using detail::is_dual;
 using detail::value;
@@ -40,7 +44,7 @@ constexpr double ENGINE_Y_FT = 25.5 / 12.0, ENGINE_Z_FT = 0.25 / 12.0, NOZZLE_X_
 
 // A function of one argument known by value and derivative, lifted onto T.
 template <class T>
-T lift(double v, double dv, const T& a) {
+F15_INLINE T lift(double v, double dv, const T& a) {
     if constexpr (std::is_same_v<T, double>) {
         (void)dv;
         (void)a;
@@ -50,26 +54,50 @@ T lift(double v, double dv, const T& a) {
     }
 }
 
-// The compact-support shape S(v; v1, v2, vs).
-template <class T>
-T bump_shape(const T& v, double v1, double v2, double vs) {
-    const T x = (2.0 * v - (v1 + v2)) / (v2 - v1);
-    const double z = (2.0 * vs - (v1 + v2)) / (v2 - v1);
-    const T x2m1 = x * x - 1.0;
-    return (5.0 * z * z - 4.0 * z * x - 1.0) * (x2m1 * x2m1) / ((z * z - 1.0) * (z * z - 1.0) * (z * z - 1.0));
+// The compact-support shape S(v; v1, v2, vs) = (5 z^2 - 4 z x - 1) (x^2 - 1)^2 / (z^2 - 1)^3,
+// x = (2 v - (v1 + v2)) / (v2 - v1), z likewise of vs.
+// The shape's terms that depend on the shape's ends and peak alone, formed once per model as
+// the shape's formula forms them (the same operations: the same bits), so that an evaluation computes only
+// those in v: S = ((a - b x) - 1) (x^2 - 1)^2 / den, x = (2 v - sum) / width.
+struct BumpShape {
+    double sum, width, a, b, den;
+    BumpShape() = default;
+    BumpShape(double v1, double v2, double vs) : sum(v1 + v2), width(v2 - v1) {
+        const double z = (2.0 * vs - (v1 + v2)) / (v2 - v1);
+        a = 5.0 * z * z;
+        b = 4.0 * z;
+        den = (z * z - 1.0) * (z * z - 1.0) * (z * z - 1.0);
+    }
+    F15_INLINE double at(double v) const {
+        const double x = (2.0 * v - sum) / width;
+        const double x2m1 = x * x - 1.0;
+        return (a - b * x - 1.0) * (x2m1 * x2m1) / den;
+    }
+};
+struct BumpShapes {
+    BumpShape alpha, beta;
+    BumpShapes() = default;
+    explicit BumpShapes(const BumpParams& b)
+        : alpha(b.alpha_start, b.alpha_end, b.alpha_peak), beta(b.beta_start, b.beta_end, b.beta_peak) {}
+};
+
+F15_INLINE double bump(const BumpParams& b, const BumpShapes& shapes, double RAL, double RBETA) {
+    if (RAL < b.guard_alpha_min) return 0.0;
+    if (RBETA < b.guard_beta_min || RBETA > b.guard_beta_max) return 0.0;
+    return b.amplitude * shapes.alpha.at(RAL) * shapes.beta.at(RBETA);
 }
 
-template <class T>
-T bump(const BumpParams& b, const T& RAL, const T& RBETA) {
-    if (value(RAL) < b.guard_alpha_min) return T(0.0);
-    if (value(RBETA) < b.guard_beta_min || value(RBETA) > b.guard_beta_max) return T(0.0);
-    return b.amplitude * bump_shape(RAL, b.alpha_start, b.alpha_end, b.alpha_peak) *
-           bump_shape(RBETA, b.beta_start, b.beta_end, b.beta_peak);
-}
+// What a FastModel computes once besides its literal table: the alpha polynomial batch and the
+// bumps' shape terms. Held as the AlphaPolynomials the public header names (FastModel's
+// constructor makes nothing else, so the downcast in tables() is always valid).
+struct ModelTables : AlphaPolynomials {
+    BumpShapes cyrb, cnrb;
+    ModelTables(const double* E, const ModelVariant& var) : AlphaPolynomials(E), cyrb(var.cyrb), cnrb(var.cnrb) {}
+};
 
 // The Cn-delta-r correction factor of the cndr_corrected variant and its slope per deg of
 // elevator (the reference's CNDR_CORRECTION: 1 above -10 deg, 0.5 below -20, smoothstep between).
-void cndr_correction(double elevator_deg, double& f, double& df) {
+F15_INLINE void cndr_correction(double elevator_deg, double& f, double& df) {
     if (elevator_deg >= -10.0) { f = 1.0; df = 0.0; return; }
     if (elevator_deg <= -20.0) { f = 0.5; df = 0.0; return; }
     const double x = (-10.0 - elevator_deg) / 10.0;
@@ -79,7 +107,7 @@ void cndr_correction(double elevator_deg, double& f, double& df) {
 
 // The CFX blend over 20-30 deg: CFX1*F1 + CFX2*F2 with F1 + F2 = 1 (spec section 7).
 template <class T>
-T cfx_blend(const T& RAL, const T& CFX1v, const T& CFX2v) {
+F15_INLINE T cfx_blend(const T& RAL, const T& CFX1v, const T& CFX2v) {
     static const double A1 = 20.0 / DEGRAD, A2 = 30.0 / DEGRAD;
     static const double BA = 2.0 / (-A1 * A1 * A1 + 3.0 * A1 * A2 * (A1 - A2) + A2 * A2 * A2);
     static const double BB = -3.0 * BA * (A1 + A2) / 2.0, BC = 3.0 * BA * A1 * A2;
@@ -104,7 +132,7 @@ struct Trig {
     double SA, CA, SB, CB, STHE, CTHE, SPHI, CPHI;  // alpha, beta, theta, phi
     double SP, CP, SY, CY;                          // pitch and yaw vector angles
 };
-Trig trig(const std::array<double, 8>& U, const std::array<double, 8>& PAR) {
+Trig trig(const double* U, const double* PAR) {
     Trig t;
     double s[4], c[4];
     detail::sin_cos4(U[kAlphaDeg] / DEGRAD, U[kBetaDeg] / DEGRAD, U[kThetaDeg] / DEGRAD, U[kPhiDeg] / DEGRAD, s, c);
@@ -118,6 +146,28 @@ Trig trig(const std::array<double, 8>& U, const std::array<double, 8>& PAR) {
     }
     return t;
 }
+
+#if F15_HAVE_LIBMVEC
+// trig for the AVX2 path: the state angles converted in one division, the vector angles in
+// another, and their sines and cosines by sin_cos4_avx (the same kernels on the same doubles:
+// trig's bits; the vector angles' call skipped where both are zero, as trig does).
+__attribute__((target("avx2"))) F15_INLINE Trig trig_avx2(const double* U, const double* PAR) {
+    Trig t;
+    alignas(32) double s[4], c[4];
+    const __m256d deg = _mm256_setr_pd(U[kAlphaDeg], U[kBetaDeg], U[kThetaDeg], U[kPhiDeg]);
+    detail::sin_cos4_avx(_mm256_div_pd(deg, _mm256_set1_pd(DEGRAD)), s, c);
+    t.SA = s[0], t.CA = c[0], t.SB = s[1], t.CB = c[1], t.STHE = s[2], t.CTHE = c[2], t.SPHI = s[3], t.CPHI = c[3];
+    static_assert(kYawVectorDeg == kPitchVectorDeg + 1);
+    const __m128d vec = _mm_div_pd(_mm_loadu_pd(PAR + kPitchVectorDeg), _mm_set1_pd(DEGRAD));  // PTAL, YTAL
+    if (_mm_movemask_pd(_mm_cmpneq_pd(vec, _mm_setzero_pd())) == 0) {
+        t.SP = _mm_cvtsd_f64(vec), t.CP = 1.0, t.SY = _mm_cvtsd_f64(_mm_unpackhi_pd(vec, vec)), t.CY = 1.0;
+    } else {
+        detail::sin_cos4_avx(_mm256_set_m128d(vec, vec), s, c);
+        t.SP = s[0], t.CP = c[0], t.SY = s[1], t.CY = c[1];
+    }
+    return t;
+}
+#endif
 
 template <class T>
 struct Totals {
@@ -135,8 +185,8 @@ struct RateDerivatives {
 // SA, CA: sin and cos of alpha, computed once per evaluation (Trig) and shared with FUNX.
 // H: the families' polynomials in alpha at RAL, from one batch (AlphaPolynomials, bit-identical
 // to the families' own Horner chains); CFX1 (in CL) and EPA02S/L (in beta) evaluate their own.
-Totals<double> aero_coeff(const ModelVariant& var, const double* c, const double* H, const std::array<double, 5>& in,
-                          double PB, double QB, double RB, double SA, double CA) {
+F15_INLINE Totals<double> aero_coeff(const ModelVariant& var, const ModelTables& tables, const double* c, const double* H,
+                          const std::array<double, 5>& in, double PB, double QB, double RB, double SA, double CA) {
     const double RAL = in[0] / DEGRAD;
     const double BETA = in[1];
     const double RBETA = BETA / DEGRAD;
@@ -159,7 +209,7 @@ Totals<double> aero_coeff(const ModelVariant& var, const double* c, const double
     const double CFY = gen::CFY1_h(c, H, RAL, RABET, DELESR) * gen::EPA02L(c, BETA) + gen::CYDAD_h(c, H, RAL) * DDA +
                        gen::CYDRD_h(c, H, RAL, RARUD) * (DRUDD * (DRFLX5 * EPA43)) +
                        gen::CYDTD_h(c, H, RAL, DELESR) * (DTFLX5 * DELEDD) + CFYP * PB + CFYR * RB +
-                       bump(var.cyrb, RAL, RBETA);
+                       bump(var.cyrb, tables.cyrb, RAL, RBETA);
     const double CMLP = gen::CMLP_h(c, H, RAL), CMLR = gen::CMLR_h(c, H, RAL);
     const double CML = gen::CML1_h(c, H, RAL, RABET) * gen::EPA02S(c, BETA) + gen::CLDAD_h(c, H, RAL, DELESR) * DDA +
                        gen::CLDRD_h(c, H, RAL, RARUD) * (DRUDD * (DRFLX1 * EPA43)) +
@@ -173,7 +223,7 @@ Totals<double> aero_coeff(const ModelVariant& var, const double* c, const double
         gen::CMN1_h(c, H, RAL, RABET, DELESR) * gen::EPA02S(c, BETA) + gen::CNDAD_h(c, H, RAL, DAILA) * DDA +
         gen::CNDRD_h(c, H, RAL, RBETA, RARUD, DELESR) * (DRUDD * (DRFLX3 * EPA43 * cndr_factor)) +
         gen::CNDTD_h(c, H, RAL, DELESR) * (DTFLX3 * DELEDD) + CMNP * PB + CMNR * RB + DCNB * BETA +
-        bump(var.cnrb, RAL, RBETA);
+        bump(var.cnrb, tables.cnrb, RAL, RBETA);
 
     // Stability-axis lift and drag rotated into body axes (spec section 9).
     return {CFZ * SA - CFX * CA, CFY, -(CFZ * CA + CFX * SA), CML, CMM, CMN};
@@ -182,7 +232,7 @@ Totals<double> aero_coeff(const ModelVariant& var, const double* c, const double
 // COEFF, thrust part (spec section 10), from V/1000, PAR(4), PAR(5), the vector angles (deg) and
 // PAR(8). Per engine, or (ICP = 8) total thrust split about the left-minus-right difference.
 template <class T>
-Totals<T> thrust_coeff(const ModelVariant& var, const std::array<T, 6>& in, const Trig& tr) {
+F15_INLINE Totals<T> thrust_coeff(const ModelVariant& var, const std::array<T, 6>& in, const Trig& tr) {
     const T VTRFPS = in[0] * 1000.0;
     T ENGPA = in[1], ENGSA = in[2];
     if (var.thrust == ThrustInput::total_thrust) {
@@ -216,7 +266,7 @@ using AeroGradient = Eigen::Matrix<double, 6, 5>;  // rows CX..CNM; columns alph
 enum AeroColumn { kA, kB, kE, kR, kL };
 
 // The shape S and its derivative dS/dv.
-void bump_shape_d(double v, double v1, double v2, double vs, double& S, double& dS) {
+F15_INLINE void bump_shape_d(double v, double v1, double v2, double vs, double& S, double& dS) {
     const double w = 2.0 / (v2 - v1);
     const double x = (2.0 * v - (v1 + v2)) / (v2 - v1);
     const double z = (2.0 * vs - (v1 + v2)) / (v2 - v1);
@@ -226,7 +276,7 @@ void bump_shape_d(double v, double v1, double v2, double vs, double& S, double& 
     dS = (-4.0 * z * x2m1 * x2m1 + a * 4.0 * x * x2m1) / den * w;
 }
 // A bump's value and partials in RAL and RBETA (rad).
-void bump_d(const BumpParams& b, double RAL, double RBETA, double& v, double& v_ral, double& v_rbeta) {
+F15_INLINE void bump_d(const BumpParams& b, double RAL, double RBETA, double& v, double& v_ral, double& v_rbeta) {
     v = v_ral = v_rbeta = 0.0;
     if (RAL < b.guard_alpha_min || RBETA < b.guard_beta_min || RBETA > b.guard_beta_max) return;
     double Sa, dSa, Sb, dSb;
@@ -236,9 +286,9 @@ void bump_d(const BumpParams& b, double RAL, double RBETA, double& v, double& v_
     v_ral = b.amplitude * dSa * Sb;
     v_rbeta = b.amplitude * Sa * dSb;
 }
-double sign_of(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }  // d|x|/dx, 0 at 0
+F15_INLINE double sign_of(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }  // d|x|/dx, 0 at 0
 
-Totals<double> aero_coeff_gradient(const ModelVariant& var, const double* c, const double* H, const double* DH,
+F15_INLINE Totals<double> aero_coeff_gradient(const ModelVariant& var, const double* c, const double* H, const double* DH,
                                    const std::array<double, 5>& in, double PB, double QB, double RB, double SA,
                                    double CA, AeroGradient& g, RateDerivatives& rate) {
     namespace G = gen;
@@ -373,7 +423,7 @@ constexpr std::array<int, 6> kThrustInputs = {kSpeedKfps, 8 + kThrustLeftKlbf, 8
                                               8 + kPitchVectorDeg, 8 + kYawVectorDeg, 8 + kTotalThrustKlbf};
 
 template <class T, std::size_t N>
-std::array<T, N> gather(const std::array<int, N>& which, const std::array<double, 8>& U, const std::array<double, 8>& PAR) {
+F15_INLINE std::array<T, N> gather(const std::array<int, N>& which, const double* U, const double* PAR) {
     std::array<T, N> out;
     for (std::size_t k = 0; k < N; ++k) {
         const double x = which[k] < 8 ? U[which[k]] : PAR[which[k] - 8];
@@ -387,23 +437,23 @@ std::array<T, N> gather(const std::array<int, N>& which, const std::array<double
 struct RateGroups {
     double PB, QB, RB;
 };
-RateGroups rate_groups(const std::array<double, 8>& U) {
+F15_INLINE RateGroups rate_groups(const double* U) {
     const double half_over_v = 0.5 / (U[kSpeedKfps] * 1000.0);
     return {U[kRollRate] * BWING * half_over_v, U[kPitchRate] * CWING * half_over_v, U[kYawRate] * BWING * half_over_v};
 }
 
-Totals<double> coeff(const ModelVariant& var, const double* c, const double* H, const std::array<double, 8>& U,
-                     const std::array<double, 8>& PAR, const Trig& tr) {
+F15_INLINE Totals<double> coeff(const ModelVariant& var, const ModelTables& tables, const double* c, const double* H,
+                                const double* U, const double* PAR, const Trig& tr) {
     const RateGroups g = rate_groups(U);
-    const auto a = aero_coeff(var, c, H, gather<double>(kAeroInputs, U, PAR), g.PB, g.QB, g.RB, tr.SA, tr.CA);
+    const auto a = aero_coeff(var, tables, c, H, gather<double>(kAeroInputs, U, PAR), g.PB, g.QB, g.RB, tr.SA, tr.CA);
     const auto t = thrust_coeff(var, gather<double>(kThrustInputs, U, PAR), tr);
     return {a.CX + t.CX, a.CY + t.CY, a.CZ + t.CZ, a.CLM + t.CLM, a.CMM + t.CMM, a.CNM + t.CNM};
 }
 
 // The coefficients and their gradients with respect to the 16 inputs (rows CX..CNM).
 using CoefficientGradients = Eigen::Matrix<double, 6, 16>;
-Totals<double> coeff_with_gradients(const ModelVariant& var, const double* c, const std::array<double, 8>& U,
-                                    const std::array<double, 8>& PAR, const double* H, const double* DH, const Trig& tr,
+F15_INLINE Totals<double> coeff_with_gradients(const ModelVariant& var, const double* c, const double* U,
+                                    const double* PAR, const double* H, const double* DH, const Trig& tr,
                                     CoefficientGradients& dC) {
     const RateGroups g = rate_groups(U);
     RateDerivatives rd;
@@ -442,7 +492,7 @@ Totals<double> coeff_with_gradients(const ModelVariant& var, const double* c, co
 struct EomTerms {
     double V, P, Q, R, CA, SA, CB, SB, CTHE, STHE, CPHI, SPHI, V2, K1V, G_V, ax, ay, az, TTHE;
 };
-EomTerms eom_terms(const std::array<double, 8>& U, const Totals<double>& C, const Trig& tr) {
+F15_INLINE EomTerms eom_terms(const double* U, const Totals<double>& C, const Trig& tr) {
     EomTerms t;
     t.V = U[7] * 1000.0;
     t.P = U[2], t.Q = U[3], t.R = U[4];
@@ -459,7 +509,7 @@ EomTerms eom_terms(const std::array<double, 8>& U, const Totals<double>& C, cons
 }
 
 // FUNX: the equations of motion (spec section 5).
-std::array<double, 8> funx(const std::array<double, 8>& U, const Totals<double>& C, const EomTerms& t) {
+F15_INLINE std::array<double, 8> funx(const double* U, const Totals<double>& C, const EomTerms& t) {
     std::array<double, 8> F;
     F[0] = DEGRAD * (t.Q + (-(t.ax + t.R * t.SB) * t.SA + (t.az - t.P * t.SB) * t.CA) / t.CB);
     F[1] = DEGRAD * (-(t.ax * t.SB + t.R) * t.CA + t.ay * t.CB - (t.az * t.SB - t.P) * t.SA);
@@ -477,7 +527,7 @@ std::array<double, 8> funx(const std::array<double, 8>& U, const Totals<double>&
 // coefficients held, written out by hand from the lines of funx, entry by entry (no mostly-zero
 // matrices to clear and multiply). The alpha, beta, theta, phi states are in degrees (a factor
 // 1/DEGRAD on their derivatives), V/1000 in thousands (a factor 1000).
-std::array<double, 8> funx_with_jacobian(const std::array<double, 8>& U, const Totals<double>& C, const Trig& tr,
+F15_INLINE std::array<double, 8> funx_with_jacobian(const double* U, const Totals<double>& C, const Trig& tr,
                                          const CoefficientGradients& dC, Jacobians& jac) {
     const EomTerms t = eom_terms(U, C, tr);
     const std::array<double, 8> F = funx(U, C, t);
@@ -568,7 +618,7 @@ std::array<double, 8> funx_with_jacobian(const std::array<double, 8>& U, const T
 }
 
 template <class T>
-Coefficients as_coefficients(const Totals<T>& t) {
+F15_INLINE Coefficients as_coefficients(const Totals<T>& t) {
     return {value(t.CX), value(t.CY), value(t.CZ), value(t.CLM), value(t.CMM), value(t.CNM)};
 }
 
@@ -576,41 +626,104 @@ Coefficients as_coefficients(const Totals<T>& t) {
 
 FastModel::FastModel(ModelVariant variant) : variant_(std::move(variant)) {
     generated::expand_literals(variant_.literals.data(), expanded_.data());
-    alpha_polynomials_ = std::make_shared<const AlphaPolynomials>(expanded_.data());
+    alpha_polynomials_ = std::make_shared<const ModelTables>(expanded_.data(), variant_);
 }
 
 namespace {
-std::array<double, 8> to_array(const Eigen::Matrix<double, 8, 1>& v) {
-    std::array<double, 8> a;
-    for (int i = 0; i < 8; ++i) a[i] = v[i];
-    return a;
-}
-}  // namespace
 
-StateVector FastModel::rhs(const StateVector& u, const ParamVector& p, Coefficients* coefficients) const {
-    const std::array<double, 8> U = to_array(u), PAR = to_array(p);
-    // The alpha polynomials first, then the trigonometry: the two longest chains of the evaluation,
-    // started in this order, overlap best (measured: about 10 ns an evaluation against the other
-    // order). RAL as aero_coeff forms it.
-    alignas(64) double H[AlphaPolynomials::kValues];
-    alpha_polynomials_->evaluate(U[kAlphaDeg] / DEGRAD, H);
-    const Trig tr = trig(U, PAR);
-    const Totals<double> C = coeff(variant_, expanded_.data(), H, U, PAR, tr);
+// The right-hand side after the alpha batch and the trigonometry, for both paths.
+const ModelTables& tables(const std::shared_ptr<const AlphaPolynomials>& p) {
+    return static_cast<const ModelTables&>(*p);
+}
+
+F15_INLINE StateVector rhs_rest(const ModelVariant& var, const ModelTables& tables, const double* E, const double* H,
+                                const double* U, const double* PAR, const Trig& tr, Coefficients* coefficients) {
+    const Totals<double> C = coeff(var, tables, E, H, U, PAR, tr);
     if (coefficients) *coefficients = as_coefficients(C);
     return StateVector(funx(U, C, eom_terms(U, C, tr)).data());
 }
 
-StateVector FastModel::rhs_and_jacobians(const StateVector& u, const ParamVector& p, Jacobians& jac,
-                                         Coefficients* coefficients) const {
-    const std::array<double, 8> U = to_array(u), PAR = to_array(p);
-    CoefficientGradients dC;
-    alignas(64) double H[AlphaPolynomials::kValues], DH[AlphaPolynomials::kValues];
-    alpha_polynomials_->evaluate_with_slopes(U[kAlphaDeg] / DEGRAD, H, DH);  // first, as in rhs
+#if F15_HAVE_LIBMVEC
+// The AVX2 path: the same operations on the same doubles, so the same bits, compiled for AVX2
+// (three-operand VEX instructions: no register copies before each operation), the trigonometry
+// inlined (trig_avx2). Taken where detail::avx2_trigonometry() holds, decided once when the
+// library loads; a call before then (from a static initialiser) takes the baseline path.
+__attribute__((target("avx2"))) StateVector rhs_avx2(const ModelVariant& var, const double* E,
+                                                     const ModelTables& alpha, const double* U, const double* PAR,
+                                                     Coefficients* coefficients) {
+    alignas(64) double H[AlphaPolynomials::kValues];
+    alpha.evaluate(U[kAlphaDeg] / DEGRAD, H);  // first, as in the baseline path
+    const Trig tr = trig_avx2(U, PAR);
+    return rhs_rest(var, alpha, E, H, U, PAR, tr, coefficients);
+}
+const bool kAvx2Path = detail::avx2_trigonometry();
+#endif
+
+// The baseline path (SSE2), a function of its own so that FastModel::rhs, choosing the path,
+// sets up no stack frame. The alpha polynomials first, then the trigonometry: the two longest
+// chains of the evaluation, started in this order, overlap best (measured: about 10 ns an
+// evaluation against the other order). RAL as aero_coeff forms it.
+[[gnu::noinline]] StateVector rhs_baseline(const ModelVariant& var, const double* E, const ModelTables& alpha,
+                                           const double* U, const double* PAR, Coefficients* coefficients) {
+    alignas(64) double H[AlphaPolynomials::kValues];
+    alpha.evaluate(U[kAlphaDeg] / DEGRAD, H);
     const Trig tr = trig(U, PAR);
-    const Totals<double> C = coeff_with_gradients(variant_, expanded_.data(), U, PAR, H, DH, tr, dC);
+    return rhs_rest(var, alpha, E, H, U, PAR, tr, coefficients);
+}
+
+}  // namespace
+
+StateVector FastModel::rhs(const StateVector& u, const ParamVector& p, Coefficients* coefficients) const {
+#if F15_HAVE_LIBMVEC
+    if (kAvx2Path) return rhs_avx2(variant_, expanded_.data(), tables(alpha_polynomials_), u.data(), p.data(), coefficients);
+#endif
+    return rhs_baseline(variant_, expanded_.data(), tables(alpha_polynomials_), u.data(), p.data(), coefficients);
+}
+
+namespace {
+
+// F and the Jacobians after the alpha batch (values and slopes) and the trigonometry.
+F15_INLINE StateVector jacobians_rest(const ModelVariant& var, const double* E, const double* H, const double* DH,
+                                      const double* U, const double* PAR, const Trig& tr, Jacobians& jac,
+                                      Coefficients* coefficients) {
+    CoefficientGradients dC;
+    const Totals<double> C = coeff_with_gradients(var, E, U, PAR, H, DH, tr, dC);
     if (coefficients) *coefficients = as_coefficients(C);
     const auto F = funx_with_jacobian(U, C, tr, dC, jac);
     return StateVector(F.data());
+}
+
+#if F15_HAVE_LIBMVEC
+// The Jacobian's AVX2 path, as rhs_avx2 (the same bits as the baseline path).
+__attribute__((target("avx2"))) StateVector jacobians_avx2(const ModelVariant& var, const double* E,
+                                                           const AlphaPolynomials& alpha, const double* U,
+                                                           const double* PAR, Jacobians& jac,
+                                                           Coefficients* coefficients) {
+    alignas(64) double H[AlphaPolynomials::kValues], DH[AlphaPolynomials::kValues];
+    alpha.evaluate_with_slopes(U[kAlphaDeg] / DEGRAD, H, DH);  // first, as in rhs
+    const Trig tr = trig_avx2(U, PAR);
+    return jacobians_rest(var, E, H, DH, U, PAR, tr, jac, coefficients);
+}
+#endif
+
+[[gnu::noinline]] StateVector jacobians_baseline(const ModelVariant& var, const double* E, const AlphaPolynomials& alpha,
+                                                 const double* U, const double* PAR, Jacobians& jac,
+                                                 Coefficients* coefficients) {
+    alignas(64) double H[AlphaPolynomials::kValues], DH[AlphaPolynomials::kValues];
+    alpha.evaluate_with_slopes(U[kAlphaDeg] / DEGRAD, H, DH);  // first, as in rhs
+    const Trig tr = trig(U, PAR);
+    return jacobians_rest(var, E, H, DH, U, PAR, tr, jac, coefficients);
+}
+
+}  // namespace
+
+StateVector FastModel::rhs_and_jacobians(const StateVector& u, const ParamVector& p, Jacobians& jac,
+                                         Coefficients* coefficients) const {
+#if F15_HAVE_LIBMVEC
+    if (kAvx2Path)
+        return jacobians_avx2(variant_, expanded_.data(), *alpha_polynomials_, u.data(), p.data(), jac, coefficients);
+#endif
+    return jacobians_baseline(variant_, expanded_.data(), *alpha_polynomials_, u.data(), p.data(), jac, coefficients);
 }
 
 }  // namespace f15::model

@@ -7,15 +7,9 @@
 #include "f15/model/fast_model.hpp"
 
 #if F15_HAVE_LIBMVEC
-#include <immintrin.h>
-
-// libmvec's entry points, named by the x86-64 vector function ABI: 'b' = SSE (2 lanes), 'd' =
-// AVX2 (4 lanes); 'N' unmasked, 'v' one vector argument. glibc declares them only under
-// -ffast-math, which the model must not be compiled with, so they are declared here.
+// libmvec's SSE entry points ('b' = SSE, 2 lanes; the AVX ones are declared in the header).
 extern "C" __m128d _ZGVbN2v_sin(__m128d);
 extern "C" __m128d _ZGVbN2v_cos(__m128d);
-extern "C" __attribute__((target("avx"))) __m256d _ZGVdN4v_sin(__m256d);
-extern "C" __attribute__((target("avx"))) __m256d _ZGVdN4v_cos(__m256d);
 #endif
 
 namespace f15::model::detail {
@@ -63,6 +57,29 @@ void batch4(double a0, double a1, double a2, double a3, double* s, double* c) {
 #endif
 
 }  // namespace
+
+#if F15_HAVE_LIBMVEC
+// Whether libmvec's AVX kernel gives libm's results at exactly zero angles, signs kept.
+__attribute__((target("avx2"))) bool kernel_keeps_zeros() {
+    double s[4], c[4];
+    sin_cos4_avx(_mm256_setr_pd(0.0, -0.0, 0.0, -0.0), s, c);
+    bool exact = true;
+    for (int k = 0; k < 4; ++k) exact = exact && s[k] == 0.0 && std::signbit(s[k]) == (k % 2 == 1) && c[k] == 1.0;
+    return exact;
+}
+#endif
+
+bool avx2_trigonometry() {
+#if F15_HAVE_LIBMVEC
+    static const bool ok = [] {
+        __builtin_cpu_init();
+        return __builtin_cpu_supports("avx2") != 0 && !sse4_forced() && kernel_keeps_zeros();
+    }();
+    return ok;
+#else
+    return false;
+#endif
+}
 
 void sin_cos4(double a0, double a1, double a2, double a3, double (&s)[4], double (&c)[4]) {
     batch4(a0, a1, a2, a3, s, c);
