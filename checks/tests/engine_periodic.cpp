@@ -393,3 +393,77 @@ TEST_CASE("cycles from a given orbit: a rough guess of the normal form's cycle i
     }
     CHECK_THROWS_AS(engine::continue_cycles_from_orbit(p, {samples[0], samples[1]}, 6.0, 0.25, s), std::invalid_argument);
 }
+
+TEST_CASE("the condensed solver on a strongly unstable orbit: solution, determinant sign and log |det|", "[engine][cycles]") {
+    // The collocation system of v' = T A v, A = diag(k, -k, 0) + a rotation, over a period on
+    // which the unstable mode grows by exp(k T) = e^14 (1.2e6, the order of the F-15's largest
+    // multipliers), with a phase and an arclength row, against a dense LU of the whole system:
+    // the same solution (to the condition number times rounding), the same log |det|, and a
+    // determinant sign that differs from the dense one's by a factor fixed by the sizes only (the
+    // same for every such system; it changes exactly where the determinant does: the BPC test).
+    const int n = 3, N = 20, m = 4;
+    const engine::CollocationScheme cs(m);
+    engine::CondensedSolver solver(n, N, m);
+    const int size = solver.size();
+    std::srand(11);
+    int sign_ratio = 0;
+    for (int trial = 0; trial < 4; ++trial) {
+        const double k = 7.0, T = 2.0;
+        Matrix A = Matrix::Zero(n, n);
+        A(0, 0) = k;
+        A(1, 1) = -k;
+        A(0, 2) = 1.0 + trial;
+        A(2, 0) = -(1.0 + trial);
+        A += 0.3 * Matrix::Random(n, n);
+        std::vector<double> mesh(N + 1);
+        for (int j = 0; j <= N; ++j) mesh[j] = std::pow(double(j) / N, 1.0 + 0.1 * trial);  // non-uniform
+        std::vector<Matrix> blocks(N), globals(N);
+        Matrix dense = Matrix::Zero(size, size);
+        for (int j = 0; j < N; ++j) {
+            const double h = mesh[j + 1] - mesh[j];
+            blocks[j].resize(n * m, n * (m + 1));
+            for (int i = 0; i < m; ++i)
+                for (int c = 0; c <= m; ++c) {
+                    blocks[j].block(i * n, c * n, n, n) = (-h * T * cs.basis(i, c)) * A;
+                    blocks[j].block(i * n, c * n, n, n).diagonal().array() += cs.basis_derivative(i, c);
+                }
+            globals[j] = Matrix::Random(n * m, 2);
+            dense.block(n * m * j, n * m * j, n * m, n * (m + 1)) = blocks[j];
+            dense.block(n * m * j, size - 2, n * m, 2) = globals[j];
+        }
+        for (int a = 0; a < n; ++a) {
+            dense(n * m * N + a, n * N * m + a) = 1.0;
+            dense(n * m * N + a, a) = -1.0;
+        }
+        const Matrix border = Matrix::Random(2, size);
+        dense.bottomRows(2) = border;
+        REQUIRE(solver.factorize(blocks, globals, border));
+        const Vector rhs = Vector::Random(size);
+        Vector x;
+        solver.solve_into(rhs, x);
+        const Eigen::PartialPivLU<Matrix> lu(dense);
+        const Vector y = lu.solve(rhs);
+        Eigen::JacobiSVD<Matrix> svd(dense);
+        const double cond = svd.singularValues()(0) / svd.singularValues()(size - 1);
+        double log_det = 0.0;
+        for (int d = 0; d < size; ++d) log_det += std::log(std::abs(lu.matrixLU()(d, d)));
+        const int dense_sign = lu.determinant() > 0 ? 1 : -1;
+        std::cout << "unstable collocation system " << trial << ": condition " << cond << ", solution difference "
+                  << (x - y).norm() / y.norm() << ", residual " << (dense * x - rhs).norm() / rhs.norm() << ", log|det| "
+                  << solver.log_abs_determinant() << " (dense " << log_det << ")\n";
+        CHECK((x - y).norm() <= 100.0 * cond * std::numeric_limits<double>::epsilon() * y.norm());
+        CHECK((dense * x - rhs).norm() <= 1e-12 * cond * rhs.norm());
+        CHECK(std::abs(solver.log_abs_determinant() - log_det) <= 1e-9 * (1.0 + std::abs(log_det)));
+        const int ratio = solver.determinant_sign() * dense_sign;
+        if (sign_ratio == 0) sign_ratio = ratio;
+        CHECK(ratio == sign_ratio);
+        // The same matrix with one row negated: the determinant changes sign, and so must the test.
+        std::vector<Matrix> flipped = blocks;
+        flipped[N / 2].row(0) *= -1.0;
+        std::vector<Matrix> flipped_globals = globals;
+        flipped_globals[N / 2].row(0) *= -1.0;
+        REQUIRE(solver.factorize(flipped, flipped_globals, border));
+        CHECK(solver.determinant_sign() * dense_sign == -sign_ratio);
+        CHECK(std::abs(solver.log_abs_determinant() - log_det) <= 1e-9 * (1.0 + std::abs(log_det)));
+    }
+}

@@ -185,4 +185,42 @@ double collocation_error_estimate(const Profile& p, const CollocationScheme& s) 
     return e;
 }
 
+void assemble_collocation(const Problem& problem, const Profile& pr, double T, double lambda, const CollocationScheme& s,
+                          CollocationSystem& sys) {
+    const int N = pr.intervals(), m = s.ncol(), n = static_cast<int>(pr.nodes.rows());
+    const Matrix g = values_at_gauss(pr, s);
+    const Eigen::Index rows = Eigen::Index(n) * (N * m + 1);
+    if (sys.r.size() < rows) sys.r.resize(rows);
+    sys.fu.resize(N * m);
+    sys.blocks.resize(N);
+    sys.globals.resize(N);
+    sys.finite = true;
+    Vector f, fl;
+    for (int j = 0; j < N; ++j) {
+        const double h = pr.h(j);
+        Matrix& B = sys.blocks[j];
+        B.resize(n * m, n * (m + 1));
+        sys.globals[j].resize(n * m, 2);
+        for (int i = 0; i < m; ++i) {
+            const int c = j * m + i;
+            Matrix& fu = sys.fu[c];
+            problem.jacobians(g.col(c), lambda, f, fu, fl);
+            if (!f.allFinite() || !fu.allFinite()) sys.finite = false;
+            auto res = sys.r.segment(Eigen::Index(c) * n, n);
+            res = -h * T * f;
+            for (int k = 0; k <= m; ++k) res += s.basis_derivative(i, k) * pr.nodes.col(j * m + k);
+            for (int k = 0; k <= m; ++k) {
+                B.block(i * n, k * n, n, n) = (-h * T * s.basis(i, k)) * fu;
+                B.block(i * n, k * n, n, n).diagonal().array() += s.basis_derivative(i, k);
+            }
+            sys.globals[j].block(i * n, 0, n, 1) = -h * f;
+            sys.globals[j].block(i * n, 1, n, 1) = -h * T * fl;
+        }
+    }
+    const Eigen::Index per = Eigen::Index(N) * m * n;
+    sys.collocation_residual = sys.r.head(per).lpNorm<Eigen::Infinity>();
+    sys.r.segment(per, n) = pr.nodes.col(N * m) - pr.nodes.col(0);
+    if (!sys.r.head(rows).allFinite()) sys.finite = false;
+}
+
 }  // namespace f15::engine

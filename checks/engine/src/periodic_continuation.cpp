@@ -184,54 +184,22 @@ private:
     }
 
     struct System {
-        Vector r;
-        std::vector<Matrix> blocks, globals;  // per interval, as CondensedSolver takes them
-        Matrix border;                        // the phase and arclength rows
-        std::vector<Matrix> fu;  // at the Gauss points, for the Floquet multipliers
-        double collocation_residual = 0.0;
+        CollocationSystem col;  // r: the collocation and periodicity rows, then the phase and arclength rows
+        Matrix border;          // the phase and arclength rows
         bool finite = true;
     };
 
     // Residual and Jacobian at x; phase_row and arc_row are the last two rows' coefficients.
     void assemble(const Vector& x, const Vector& phase_row, const Vector& arc_row, const Vector& x_pred,
                   System& sys) const {
-        const Profile pr = profile_of(x);
-        const Matrix g = values_at_gauss(pr, cs_);
-        const double T = x[iT()], lambda = x[iL()];
-        sys.r = Vector::Zero(size());
-        sys.fu.resize(N_ * m_);
-        sys.blocks.assign(N_, Matrix(n_ * m_, n_ * (m_ + 1)));
-        sys.globals.assign(N_, Matrix(n_ * m_, 2));
-        sys.finite = true;
-        Vector f, fl;
-        for (int j = 0; j < N_; ++j) {
-            const double h = pr.h(j);
-            Matrix& B = sys.blocks[j];
-            for (int i = 0; i < m_; ++i) {
-                const int c = j * m_ + i;
-                Matrix& fu = sys.fu[c];
-                p_.jacobians(g.col(c), lambda, f, fu, fl);
-                if (!f.allFinite() || !fu.allFinite()) sys.finite = false;
-                Vector res = -h * T * f;
-                for (int k = 0; k <= m_; ++k) res += cs_.basis_derivative(i, k) * pr.nodes.col(j * m_ + k);
-                sys.r.segment(c * n_, n_) = res;
-                for (int k = 0; k <= m_; ++k) {
-                    B.block(i * n_, k * n_, n_, n_) = (-h * T * cs_.basis(i, k)) * fu;
-                    B.block(i * n_, k * n_, n_, n_).diagonal().array() += cs_.basis_derivative(i, k);
-                }
-                sys.globals[j].block(i * n_, 0, n_, 1) = -h * f;
-                sys.globals[j].block(i * n_, 1, n_, 1) = -h * T * fl;
-            }
-        }
-        sys.collocation_residual = sys.r.head(N_ * m_ * n_).lpNorm<Eigen::Infinity>();
-        const int per = N_ * m_ * n_;
-        sys.r.segment(per, n_) = pr.nodes.col(nodes_ - 1) - pr.nodes.col(0);
-        sys.r[iT()] = phase_row.dot(x);
-        sys.r[iL()] = arc_row.dot(x - x_pred);
+        if (sys.col.r.size() != size()) sys.col.r.resize(size());
+        assemble_collocation(p_, profile_of(x), x[iT()], x[iL()], cs_, sys.col);
+        sys.col.r[iT()] = phase_row.dot(x);
+        sys.col.r[iL()] = arc_row.dot(x - x_pred);
         sys.border.resize(2, size());
         sys.border.row(0) = phase_row.transpose();
         sys.border.row(1) = arc_row.transpose();
-        if (!sys.r.allFinite()) sys.finite = false;
+        sys.finite = sys.col.finite && std::isfinite(sys.col.r[iT()]) && std::isfinite(sys.col.r[iL()]);
     }
 
     struct Corrected {
@@ -260,13 +228,13 @@ private:
         auto factorize = [&]() {
             ++factorizations_;
             lu = std::make_shared<CondensedSolver>(n_, N_, m_);
-            return lu->factorize(c.sys.blocks, c.sys.globals, c.sys.border);
+            return lu->factorize(c.sys.col.blocks, c.sys.col.globals, c.sys.border);
         };
         for (int k = 0; k <= s_.newton_max_iterations; ++k) {
             assemble(c.x, phase_row, arc_row, x_pred, c.sys);
             if (!c.sys.finite) return std::nullopt;
             const bool converged = last_step <= s_.newton_tolerance * (1.0 + c.x.lpNorm<Eigen::Infinity>()) &&
-                                   c.sys.collocation_residual <= s_.residual_tolerance;
+                                   c.sys.col.collocation_residual <= s_.residual_tolerance;
             const bool chord = k >= 2 && last_step <= 0.1 * previous_step;
             if (converged || !chord || !lu) {
                 if (!factorize()) return std::nullopt;
@@ -277,7 +245,7 @@ private:
                 return c;
             }
             if (k == s_.newton_max_iterations) break;
-            const Vector dx = lu->solve(-c.sys.r);
+            const Vector dx = lu->solve(-c.sys.col.r);
             if (!dx.allFinite()) return std::nullopt;
             c.x += dx;
             if (!(c.x[iT()] > 0.0)) return std::nullopt;
@@ -295,7 +263,7 @@ private:
         e.t = normalized(c.lu->solve(rhs));
         if (inner(e.t, t_ref) < 0.0) e.t = -e.t;
         e.det_sign = c.lu->determinant_sign();
-        e.stab = cycle_stability(monodromy_from_collocation(mesh_, c.sys.fu, c.x[iT()], cs_));
+        e.stab = cycle_stability(monodromy_from_collocation(mesh_, c.sys.col.fu, c.x[iT()], cs_));
         return e;
     }
 

@@ -68,4 +68,18 @@ std::vector<double> adapted_mesh(const Profile& p, const CollocationScheme& s);
 // An estimate of the collocation error: max over intervals of h_j^(m+1) |u^(m+1)| (inf norm).
 double collocation_error_estimate(const Profile& p, const CollocationScheme& s);
 
+// The collocation equations of u' = T f(u, lambda) on p's mesh and their exact Jacobian, in the
+// layout CondensedSolver takes: r (at least n (N m + 1) long; its first n N m entries are the
+// collocation residuals, Gauss point by Gauss point, the next n the periodicity u(1) - u(0));
+// blocks[j] (n m x n (m + 1)) and globals[j] (n m x 2, d/dT and d/dlambda) per interval; fu at
+// every Gauss point (for the Floquet multipliers). Storage already of the right sizes is reused.
+struct CollocationSystem {
+    Vector r;
+    std::vector<Matrix> blocks, globals, fu;
+    double collocation_residual = 0.0;  // inf norm of the collocation rows
+    bool finite = true;
+};
+void assemble_collocation(const Problem& problem, const Profile& p, double period, double lambda, const CollocationScheme& s,
+                          CollocationSystem& sys);
+
 }  // namespace f15::engine
