@@ -55,7 +55,12 @@ struct CyclePoint {
     Vector x;  // nodes, T, lambda
     Vector t;  // unit tangent in the integral inner product
     int det_sign = 0;  // of the extended Jacobian: changes at a BPC, not at an LPC
+    double log_det = 0.0;  // log |det| of the extended Jacobian
     CycleStability stab;
+    // The extended Jacobian's factorisation at this point and the mesh it is on: the corrector
+    // of every step from here starts its chord iterations with it.
+    std::shared_ptr<const CondensedSolver> lu;
+    int mesh_version = -1;
 };
 
 // The periodic-orbit problem for the driver: unknowns x = (nodes, T, lambda), the collocation
@@ -89,7 +94,12 @@ public:
         family_.first_shift = a.x[iL()] - start_lambda;
         remesh(a);
         size0_ = orbit_size(profile_of(a.x), cs_);
-        D(*this, s_).run(std::move(a));
+        // A chord corrector takes about two iterations more than Newton from the same predictor
+        // (it converges linearly, at the rate its seed's distance sets): the driver's "converged
+        // fast" (grow the step) allows that many more.
+        ContinuationSettings ds = s_;
+        ds.fast_iterations += kChordExtraIterations;
+        D(*this, ds).run(std::move(a));
         family_.factorizations = factorizations_;
         family_.corrected_orbits = corrected_;
         return std::move(family_);
@@ -97,7 +107,7 @@ public:
 
     // The driver's hooks (driver.hpp).
     std::optional<Point> step(const Point& base, double sigma, int* iterations) const {
-        const auto c = correct(base.x + sigma * base.t, base.t, base.x);
+        const auto c = correct(base.x + sigma * base.t, base.t, base.x, base.mesh_version == mesh_version_ ? base.lu : nullptr);
         if (!c) return std::nullopt;
         *iterations = c->iterations;
         return evaluate(*c, base.t);
@@ -136,7 +146,7 @@ public:
     void stepped(int iterations) { family_.newton_iterations += iterations; }
     void after_step(Point& a) {
         if (++since_remesh_ >= s_.adapt_every) {
-            remesh(a);
+            remesh(a, false);
             since_remesh_ = 0;
         }
     }
@@ -206,15 +216,23 @@ private:
         Vector x;
         int iterations = 0;
         System sys;
-        std::shared_ptr<CondensedSolver> lu;
+        std::shared_ptr<const CondensedSolver> lu;
     };
 
+    // A chord step that shrank the residual (inf norm) to more than this of the one it was
+    // computed from has the matrix refactorised at the iterate it led to.
+    static constexpr double kChordContraction = 0.25;
+    static constexpr int kChordExtraIterations = 2;
+
     // Newton on the collocation system in the hyperplane through x_pred orthogonal to t, with the
-    // phase condition relative to the orbit ref (its time derivative at the Gauss points). After
-    // the first step the factorisation is kept while the corrections shrink fast (a chord
-    // iteration: a factorisation costs ten residuals); the converged point is factorised afresh,
-    // for its tangent and determinant sign.
-    std::optional<Corrected> correct(const Vector& x_pred, const Vector& t, const Vector& ref) const {
+    // phase condition relative to the orbit ref (its time derivative at the Gauss points), as a
+    // chord iteration: the steps are solved with the factorisation seed (the base point's, on
+    // the same mesh) while every step shrinks the residual to at most kChordContraction of what
+    // it was; where one does not (or with no seed) the matrix is factorised at the current
+    // iterate. The converged point is factorised afresh, for its tangent and determinant sign
+    // and as the next step's seed. A factorisation costs about three assemblies of the system.
+    std::optional<Corrected> correct(const Vector& x_pred, const Vector& t, const Vector& ref,
+                                     std::shared_ptr<const CondensedSolver> seed = nullptr) const {
         Corrected c;
         c.x = x_pred;
         const Matrix ref_deriv = derivatives_at_gauss(profile_of(ref), cs_);
@@ -222,34 +240,44 @@ private:
         Vector phase_row = Vector::Zero(size());
         phase_row.head(n_ * nodes_) = Eigen::Map<const Vector>(W.data(), n_ * nodes_);
         const Vector arc_row = inner_row(t);
-        double last_step = INFINITY, previous_step = INFINITY;
-        std::shared_ptr<CondensedSolver> lu;
+        double last_step = INFINITY, residual = INFINITY, previous_residual = INFINITY;
+        std::shared_ptr<const CondensedSolver> lu = std::move(seed);
+        int steps_with_lu = 0;  // steps solved with lu so far
         ++corrected_;
         auto factorize = [&]() {
             ++factorizations_;
-            lu = std::make_shared<CondensedSolver>(n_, N_, m_);
-            return lu->factorize(c.sys.col.blocks, c.sys.col.globals, c.sys.border);
+            std::shared_ptr<CondensedSolver> fresh = spare_solver();
+            if (!fresh->factorize(c.sys.col.blocks, c.sys.col.globals, c.sys.border)) return false;
+            lu = std::move(fresh);
+            steps_with_lu = 0;
+            return true;
         };
+        Vector dx(size()), minus_r(size());
         for (int k = 0; k <= s_.newton_max_iterations; ++k) {
             assemble(c.x, phase_row, arc_row, x_pred, c.sys);
             if (!c.sys.finite) return std::nullopt;
             const bool converged = last_step <= s_.newton_tolerance * (1.0 + c.x.lpNorm<Eigen::Infinity>()) &&
                                    c.sys.col.collocation_residual <= s_.residual_tolerance;
-            const bool chord = k >= 2 && last_step <= 0.1 * previous_step;
-            if (converged || !chord || !lu) {
-                if (!factorize()) return std::nullopt;
-            }
             if (converged) {
+                if (!factorize()) return std::nullopt;
                 c.iterations = k;
                 c.lu = lu;
                 return c;
             }
             if (k == s_.newton_max_iterations) break;
-            const Vector dx = lu->solve(-c.sys.col.r);
+            // The last step (solved with lu) shrank the residual too little: refactorise here.
+            previous_residual = residual;
+            residual = c.sys.col.r.lpNorm<Eigen::Infinity>();
+            const bool poor = steps_with_lu >= 1 && !(residual <= kChordContraction * previous_residual);
+            if (!lu || poor) {
+                if (!factorize()) return std::nullopt;
+            }
+            minus_r = -c.sys.col.r;
+            lu->solve_into(minus_r, dx);
             if (!dx.allFinite()) return std::nullopt;
             c.x += dx;
             if (!(c.x[iT()] > 0.0)) return std::nullopt;
-            previous_step = last_step;
+            ++steps_with_lu;
             last_step = dx.lpNorm<Eigen::Infinity>();
         }
         return std::nullopt;
@@ -263,7 +291,10 @@ private:
         e.t = normalized(c.lu->solve(rhs));
         if (inner(e.t, t_ref) < 0.0) e.t = -e.t;
         e.det_sign = c.lu->determinant_sign();
+        e.log_det = c.lu->log_abs_determinant();
         e.stab = cycle_stability(monodromy_from_collocation(mesh_, c.sys.col.fu, c.x[iT()], cs_));
+        e.lu = c.lu;
+        e.mesh_version = mesh_version_;
         return e;
     }
 
@@ -319,6 +350,49 @@ private:
         return v;
     }
 
+    // The nontrivial real multiplier nearest +1, minus 1 (it passes 0 at an LPC and a BPC).
+    static double one_test(const CyclePoint& e) {
+        double best = INFINITY, v = 0.0;
+        for (int i = 0; i < static_cast<int>(e.stab.multipliers.size()); ++i) {
+            const auto& mu = e.stab.multipliers[i];
+            if (i == e.stab.trivial || mu.imag() != 0.0) continue;
+            if (std::abs(mu.real() - 1.0) < best) { best = std::abs(mu.real() - 1.0); v = mu.real() - 1.0; }
+        }
+        return v;
+    }
+
+    // The discretisation error of a special point's parameter between A and B, estimated from
+    // the family's own measure of it, the trivial multiplier's distance from 1 (exactly 1 for
+    // the exact orbit): the multiplier whose crossing makes the point (m, 0 there) is as far
+    // off, which moves the crossing by that over |dm/dlambda| (from A to B).
+    static double parameter_error(const CyclePoint& A, const CyclePoint& B, double mA, double mB) {
+        const double eps = std::max(A.stab.trivial_error, B.stab.trivial_error);
+        const double dl = std::abs(B.x[iL_of(B)] - A.x[iL_of(A)]), dm = std::abs(mB - mA);
+        return dm > 0.0 ? eps * dl / dm : INFINITY;
+    }
+    static int iL_of(const CyclePoint& e) { return static_cast<int>(e.x.size()) - 1; }
+    // The location tolerance in the parameter: a hundredth of that error, no finer than the
+    // settings' locate_tolerance, and no coarser than kLocateToleranceMax (the drift check's
+    // reproducibility of a located point, 1e-5, keeps its tenfold margin).
+    static constexpr double kLocateToleranceMax = 1e-6;
+    double location_tolerance(double error) const {
+        return std::clamp(1e-2 * error, s_.locate_tolerance, std::max(s_.locate_tolerance, kLocateToleranceMax));
+    }
+    // The driver's location with that tolerance (and 1e2 times it in arclength, as the settings').
+    template <class Psi>
+    CyclePoint locate_to(const CyclePoint& A, const CyclePoint& B, double h, double tol, const Psi& psi) {
+        ContinuationSettings ls = s_;
+        ls.locate_tolerance = tol;
+        return D(*this, ls).locate(A, B, h, psi);
+    }
+    CycleSpecialPoint located(CyclePointType type, const CyclePoint& e, const CyclePoint& A, const CyclePoint& B, double tol,
+                              double error) const {
+        CycleSpecialPoint sp = special(type, e, A, B);
+        sp.location_tolerance = tol;
+        sp.parameter_error = error;
+        return sp;
+    }
+
     static int real_nontrivial(const CyclePoint& e) {
         int count = 0;
         for (int i = 0; i < static_cast<int>(e.stab.multipliers.size()); ++i)
@@ -342,6 +416,57 @@ private:
     double size0_ = 0.0;
     mutable int factorizations_ = 0, corrected_ = 0;  // the work, for CycleFamily
     int since_remesh_ = 0;
+    int mesh_version_ = 0;  // incremented at every change of mesh_
+    // Solvers (their workspaces allocated once): one no point holds any more is reused.
+    mutable std::vector<std::shared_ptr<CondensedSolver>> solvers_;
+    std::shared_ptr<CondensedSolver> spare_solver() const {
+        for (const auto& q : solvers_)
+            if (q.use_count() == 1) return q;
+        solvers_.push_back(std::make_shared<CondensedSolver>(n_, N_, m_));
+        return solvers_.back();
+    }
+
+    // A branch point of cycles between A and B (their determinant signs differ). The test
+    // function is the bordered one, g = -1 / <z, J^-1 z> with J the extended Jacobian and z its
+    // near-null vector at B (inverse iteration on B's factorisation): g = det J / det [J z; z^T 0]
+    // up to a constant sign, so it vanishes where det J does, linearly, and it is free of det J's
+    // scale (the product of thousands of pivots, e^2069 on the F-15). Sampled at 41 orbits
+    // across the F-15's BPC brackets, both g and det J (scaled by its value at A) are nearly
+    // linear with one simple zero; their slopes change by a few per cent where a Gauss point
+    // crosses one of the model's breakpoints (|beta| kinks). Located by the driver's regula
+    // falsi. Where |g| is not small at the located point (a pole of g, where the bordered
+    // determinant vanishes in the bracket instead), sign bisection of det J, as before, to the
+    // same tolerance.
+    CycleSpecialPoint locate_bpc(const D& d, const CyclePoint& A, const CyclePoint& B, double h) {
+        const double err = parameter_error(A, B, one_test(A), one_test(B)), tol = location_tolerance(err);
+        Vector z(size());
+        for (int k = 0; k < size(); ++k) z[k] = 1.0 + 0.5 * std::sin(1.0 + k);
+        for (int it = 0; it < 3; ++it) {
+            z = B.lu->solve(z);
+            z /= z.norm();
+        }
+        Vector y(size());
+        const auto g = [&](const CyclePoint& q) {
+            q.lu->solve_into(z, y);
+            return -1.0 / z.dot(y);
+        };
+        // A whose mesh was re-distributed after it was accepted has no factorisation on this
+        // mesh: corrected here once (the same orbit on the new mesh).
+        std::optional<CyclePoint> A_here;
+        if (!A.lu && z.allFinite()) A_here = d.point_at(A, 0.0);
+        const CyclePoint& base = A_here ? *A_here : A;
+        if (z.allFinite() && base.lu) {
+            const double gA = g(base), gB = g(B);
+            if (std::isfinite(gA) && std::isfinite(gB) && (gA > 0) != (gB > 0)) {
+                const CyclePoint e = locate_to(base, B, h, tol, g);
+                if (std::abs(g(e)) <= 1e-2 * std::min(std::abs(gA), std::abs(gB))) return located(CyclePointType::BPC, e, A, B, tol, err);
+            }
+        }
+        const auto br = d.bisect(
+            A, B, h, [&](const CyclePoint& q) { return q.det_sign == A.det_sign; },
+            [&](const D::Bracket& x) { return !(std::abs(x.far.x[iL()] - x.near.x[iL()]) > tol); }, 50);
+        return located(CyclePointType::BPC, br.far, A, B, tol, err);
+    }
 
     void scan_step(const D& d, const CyclePoint& A, const CyclePoint& B, double h, int depth = 0) {
         // When a complex pair turns real (or back) inside a step that also has a PD or TR, the
@@ -356,29 +481,29 @@ private:
             }
         }
         if ((A.t[iL()] > 0) != (B.t[iL()] > 0)) {
-            const CyclePoint e = d.locate(A, B, h, [this](const CyclePoint& q) { return q.t[iL()]; });
+            const double err = parameter_error(A, B, one_test(A), one_test(B)), tol = location_tolerance(err);
+            const CyclePoint e = locate_to(A, B, h, tol, [this](const CyclePoint& q) { return q.t[iL()]; });
             // Through a Hopf point the amplitude changes sign and lambda ~ amplitude^2 turns: the
             // family has returned to an equilibrium there. That is its end, not a fold of cycles.
             if (orbit_size(profile_of(e.x), cs_) < 0.5 * size0_) {
                 hopf_end_ = e;
                 return;
             }
-            family_.special.push_back(special(CyclePointType::LPC, e, A, B));
+            family_.special.push_back(located(CyclePointType::LPC, e, A, B, tol, err));
         }
         // A branch point of cycles (a symmetry-breaking pitchfork of the wing-rock orbits, say):
         // the extended Jacobian's determinant changes sign (as for equilibria, not at a fold; a
         // multiplier test would also fire near folds, within the discretisation error).
         if (A.det_sign != B.det_sign) {
-            const auto br = d.bisect(
-                A, B, h, [&](const CyclePoint& q) { return q.det_sign == A.det_sign; },
-                [&](const D::Bracket& x) { return !(std::abs(x.far.x[iL()] - x.near.x[iL()]) > s_.locate_tolerance); }, 50);
-            family_.special.push_back(special(CyclePointType::BPC, br.far, A, B));
+            family_.special.push_back(locate_bpc(d, A, B, h));
         }
         if (pd && real_nontrivial(A) > 0 && real_nontrivial(B) > 0) {
-            family_.special.push_back(special(CyclePointType::PD, d.locate(A, B, h, pd_test), A, B));
+            const double err = parameter_error(A, B, pd_test(A), pd_test(B)), tol = location_tolerance(err);
+            family_.special.push_back(located(CyclePointType::PD, locate_to(A, B, h, tol, pd_test), A, B, tol, err));
         }
         if (tr && real_nontrivial(A) == real_nontrivial(B)) {
-            family_.special.push_back(special(CyclePointType::TR, d.locate(A, B, h, tr_test), A, B));
+            const double err = parameter_error(A, B, tr_test(A), tr_test(B)), tol = location_tolerance(err);
+            family_.special.push_back(located(CyclePointType::TR, locate_to(A, B, h, tol, tr_test), A, B, tol, err));
         }
     }
 
@@ -393,18 +518,29 @@ public:
 
 private:
 
-    // Re-distributes the mesh for the point e and corrects it there; e is unchanged on failure.
-    void remesh(CyclePoint& e) {
+    // Re-distributes the mesh for the point e. corrected: e is corrected on the new mesh (and is
+    // unchanged on failure), as the family's first orbit is; otherwise (every adapt_every orbits,
+    // as AUTO does) e and its tangent are interpolated onto it and the next step's corrector
+    // puts the next orbit on the new mesh (e keeps its tests' values, computed on the old mesh).
+    void remesh(CyclePoint& e, bool corrected = true) {
         const std::vector<double> old_mesh = mesh_;
         const Profile pr = profile_of(e.x), tp = profile_of(e.t);
         const std::vector<double> new_mesh = adapted_mesh(pr, cs_);
         mesh_ = new_mesh;
+        ++mesh_version_;
         const Vector x = pack(interpolate(pr, cs_, new_mesh), e.x[iT()], e.x[iL()]);
         const Vector t = normalized(pack(interpolate(tp, cs_, new_mesh), e.t[iT()], e.t[iL()]));
+        if (!corrected) {
+            e.x = x;
+            e.t = t;
+            e.lu = nullptr;
+            return;
+        }
         if (const auto c = correct(x, t, x)) {
             e = evaluate(*c, t);
         } else {
             mesh_ = old_mesh;
+            --mesh_version_;
         }
     }
 };
@@ -417,12 +553,28 @@ bool CycleFamilyProblem::scan(const D& d, const Point& a, const Point& b, double
         // Near zero amplitude Newton may fail, or slide onto the equilibrium itself (a constant
         // function solves the collocation equations for any period): both count as past the
         // flip, so the bisection closes in on the smallest true orbit.
-        const auto br = d.bisect(
-            a, b, h,
-            [&](const Point& e) { return orbit_size(profile_of(e.x), cs_) >= 0.25 * size0_ && shape_correlation(a.x, e.x) > 0.0; },
-            [](const D::Bracket&) { return false; }, 24, true);
-        scan_step(d, a, br.near, br.s_near);
-        if (!hopf_end_) hopf_end_ = br.near;
+        // Where the orbit's size, signed by its correlation with a's shape, falls through a quarter
+        // of the first orbit's (nearly linear in the arclength: it measures the amplitude): by
+        // regula falsi to the location tolerance, the midpoint tried where the corrector fails.
+        // Where that does not get there, by bisection as before.
+        const auto signed_size = [&](const Point& e) {
+            const double size = orbit_size(profile_of(e.x), cs_);
+            return (shape_correlation(a.x, e.x) > 0.0 ? size : -size) - 0.25 * size0_;
+        };
+        ContinuationSettings ls = s_;
+        ls.locate_bisect_on_failure = true;
+        const Point e = D(*this, ls).locate(a, b, h, signed_size);
+        if (std::abs(signed_size(e)) <= 1e-2 * size0_ && signed_size(e) != signed_size(b)) {
+            scan_step(d, a, e, inner(e.x - a.x, a.t));
+            if (!hopf_end_) hopf_end_ = e;
+        } else {
+            const auto br = d.bisect(
+                a, b, h,
+                [&](const Point& q) { return orbit_size(profile_of(q.x), cs_) >= 0.25 * size0_ && shape_correlation(a.x, q.x) > 0.0; },
+                [](const D::Bracket&) { return false; }, 24, true);
+            scan_step(d, a, br.near, br.s_near);
+            if (!hopf_end_) hopf_end_ = br.near;
+        }
     } else {
         scan_step(d, a, b, h);
     }

@@ -1,5 +1,6 @@
 #include "f15/aircraft/cycle_output.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -77,6 +78,15 @@ json cycle_special_points_json(const CycleRunResult& r) {
         j["unstable_before"] = sp.unstable_before;
         j["unstable_after"] = sp.unstable_after;
         j["note"] = sp.note;
+        // LPC, PD, TR, BPC: the location's tolerance in the parameter and the parameter's
+        // discretisation error it is tied to (engine::CycleSpecialPoint); null for an EP.
+        if (sp.type == engine::CyclePointType::EP) {
+            j["location_tolerance"] = nullptr;
+            j["parameter_error_estimate"] = nullptr;
+        } else {
+            j["location_tolerance"] = sp.location_tolerance;
+            j["parameter_error_estimate"] = std::isfinite(sp.parameter_error) ? json(sp.parameter_error) : json(nullptr);
+        }
         const int m = r.spec.settings.ncol;
         json t = json::array(), states = json::array();
         for (int c = 0; c < sp.orbit.profile.nodes.cols(); ++c) {

@@ -1,7 +1,7 @@
 #pragma once
 // Pseudo-arclength continuation of periodic orbits in (orbit, period, parameter), started at a
 // Hopf point: orthogonal collocation (collocation.hpp) with AUTO's integral phase condition,
-// Newton on the whole system with a sparse LU, Floquet multipliers at every orbit (floquet.hpp),
+// Newton (chord steps) on the whole system by condensation (condensed_solver.hpp), Floquet multipliers at every orbit (floquet.hpp),
 // and the cycle bifurcations located along the family (AUTO's labels: LPC fold of cycles, PD
 // period doubling, TR torus / Neimark-Sacker, BPC branch point of cycles, EP end point).
 #include <limits>
@@ -34,8 +34,10 @@ struct CycleSettings : ContinuationSettings {
         locate_step_factor = 1e2;    // and to 1e-5 in arclength
         locate_max_iterations = 60;
         locate_bisect_on_failure = false;
-        domain_edge_tolerance = 1e-10;
-        domain_edge_iterations = 40;
+        // The last orbit inside the domain to 1e-7 of the step (its parameter well inside the
+        // drift check's 1e-5; 1e-10 cost 40 bisections, a dozen more than this).
+        domain_edge_tolerance = 1e-7;
+        domain_edge_iterations = 30;
     }
 };
 
@@ -57,6 +59,13 @@ struct CycleSpecialPoint {
     int after_point = 0;  // index of the orbit it follows
     int unstable_before = 0, unstable_after = 0;
     std::string note;
+    // LPC, PD, TR, BPC: the tolerance in the parameter it was located to, and the discretisation
+    // error of its parameter that tolerance is tied to (a hundredth of it, within
+    // [CycleSettings::locate_tolerance, 1e-6]): the trivial multiplier's distance from 1 (the
+    // family's measure of its discretisation error) over the rate at which the multiplier whose
+    // crossing makes the point changes with the parameter. 0 for an EP.
+    double location_tolerance = 0.0;
+    double parameter_error = 0.0;
 };
 
 struct HopfStart {
