@@ -259,7 +259,9 @@ private:
             const bool converged = last_step <= s_.newton_tolerance * (1.0 + c.x.lpNorm<Eigen::Infinity>()) &&
                                    c.sys.col.collocation_residual <= s_.residual_tolerance;
             if (converged) {
-                if (!factorize()) return std::nullopt;
+                // While locating on the multipliers alone, the iterate's tangent and
+                // determinant are not read: the last factorisation serves.
+                if (!(multipliers_only_ && lu) && !factorize()) return std::nullopt;
                 c.iterations = k;
                 c.lu = lu;
                 return c;
@@ -417,6 +419,10 @@ private:
     mutable int factorizations_ = 0, corrected_ = 0;  // the work, for CycleFamily
     int since_remesh_ = 0;
     int mesh_version_ = 0;  // incremented at every change of mesh_
+    // Set while a location reads only the iterates' multipliers (PD, TR): their converged
+    // orbits are not factorised again (their tangents and determinants, from the last
+    // factorisation, are approximate and unused: the located orbit is recorded, not continued).
+    mutable bool multipliers_only_ = false;
     // Solvers (their workspaces allocated once): one no point holds any more is reused.
     mutable std::vector<std::shared_ptr<CondensedSolver>> solvers_;
     std::shared_ptr<CondensedSolver> spare_solver() const {
@@ -499,11 +505,17 @@ private:
         }
         if (pd && real_nontrivial(A) > 0 && real_nontrivial(B) > 0) {
             const double err = parameter_error(A, B, pd_test(A), pd_test(B)), tol = location_tolerance(err);
-            family_.special.push_back(located(CyclePointType::PD, locate_to(A, B, h, tol, pd_test), A, B, tol, err));
+            multipliers_only_ = true;
+            const CyclePoint e = locate_to(A, B, h, tol, pd_test);
+            multipliers_only_ = false;
+            family_.special.push_back(located(CyclePointType::PD, e, A, B, tol, err));
         }
         if (tr && real_nontrivial(A) == real_nontrivial(B)) {
             const double err = parameter_error(A, B, tr_test(A), tr_test(B)), tol = location_tolerance(err);
-            family_.special.push_back(located(CyclePointType::TR, locate_to(A, B, h, tol, tr_test), A, B, tol, err));
+            multipliers_only_ = true;
+            const CyclePoint e = locate_to(A, B, h, tol, tr_test);
+            multipliers_only_ = false;
+            family_.special.push_back(located(CyclePointType::TR, e, A, B, tol, err));
         }
     }
 
