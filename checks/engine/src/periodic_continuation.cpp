@@ -243,6 +243,7 @@ private:
         double last_step = INFINITY, residual = INFINITY, previous_residual = INFINITY;
         std::shared_ptr<const CondensedSolver> lu = std::move(seed);
         int steps_with_lu = 0;  // steps solved with lu so far
+        bool seeded_last = lu != nullptr;  // lu is the seed (not factorised at an iterate here)
         ++corrected_;
         auto factorize = [&]() {
             ++factorizations_;
@@ -250,6 +251,7 @@ private:
             if (!fresh->factorize(c.sys.col.blocks, c.sys.col.globals, c.sys.border)) return false;
             lu = std::move(fresh);
             steps_with_lu = 0;
+            seeded_last = false;
             return true;
         };
         Vector dx(size()), minus_r(size());
@@ -261,7 +263,26 @@ private:
             if (converged) {
                 // While locating on the multipliers alone, the iterate's tangent and
                 // determinant are not read: the last factorisation serves.
-                if (!(multipliers_only_ && lu) && !factorize()) return std::nullopt;
+                if (multipliers_only_ && lu) {
+                    c.iterations = k;
+                    c.lu = lu;
+                    return c;
+                }
+                // The last step was a chord step (its matrix not the previous iterate's own):
+                // it converged linearly, so the iterate is only good to about the tolerance.
+                // One Newton step with the converged point's factorisation squares that error
+                // (as Newton's own last iterate), and the system is assembled there again (its
+                // Jacobians at the Gauss points give the Floquet multipliers).
+                const bool chord_last = steps_with_lu > 1 || seeded_last;
+                if (!factorize()) return std::nullopt;
+                if (chord_last) {
+                    minus_r = -c.sys.col.r;
+                    lu->solve_into(minus_r, dx);
+                    if (!dx.allFinite()) return std::nullopt;
+                    c.x += dx;
+                    assemble(c.x, phase_row, arc_row, x_pred, c.sys);
+                    if (!c.sys.finite) return std::nullopt;
+                }
                 c.iterations = k;
                 c.lu = lu;
                 return c;
