@@ -19,8 +19,9 @@
 //   structure (multiple shooting / collocation of a boundary-value problem with growing modes)
 //   can grow like the monodromy's largest multiplier (S. J. Wright, SIAM J. Sci. Comput. 14,
 //   1993): the orbits here have multipliers up to 1e6. Orthogonal transformations do not grow.
-// Every workspace is allocated once, in the constructor: factorize and solve allocate nothing
-// (solve_into), so a family's hundreds of factorisations cost no malloc.
+// Every workspace is allocated once, in the constructor: solve_into allocates nothing, and
+// factorize only in Eigen's condition estimate of the final (2n + 2) LU (PartialPivLU::rcond,
+// 11 small blocks a call; kept as the singularity test it was).
 //
 // The system, in the unknown order nodes (column-major, n per node: node j m + k is node k of
 // interval j), then the two globals:
