@@ -5,15 +5,27 @@
 // or time, how many times its tolerance it moved, the largest relative move of its state and
 // eigenvalues), and with `--verbose` every moved component, old and new; `--sensitivity`
 // tabulates the effect of every rejected candidate of the spec's ambiguity table on the claims.
+#include <chrono>
 #include <cstdio>
-#include <new>
-#include <stdexcept>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <new>
+#include <spawn.h>
+#include <stdexcept>
+#include <sys/wait.h>
+#include <unistd.h>
+
+extern char** environ;
 
 #include "commands.hpp"
 #include "f15/golden/baselines.hpp"
+#include "f15/golden/calibration.hpp"
+#include "f15/model/fast_model.hpp"
 #include "f15/golden/scorecard.hpp"
 #include "f15/golden/thesis_runs.hpp"
+#include "f15/io/atomic_file.hpp"
 
 namespace f15::cli {
 namespace {
@@ -38,6 +50,7 @@ std::string number(const char* format, double x) {
 void print_drift_points(const std::vector<golden::DriftItem>& items, std::ostream& out) {
     for (const auto& p : golden::drift_points(items)) {
         out << "  [" << (p.claims.empty() ? "no claim" : "claims " + joined(p.claims, ",")) << "] ";
+        if (p.fragile) out << "FRAGILE ";
         if (!p.notes.empty()) out << "CHANGED " << p.point << ": " << joined(p.notes, "; ") << (p.location_name.empty() ? "" : "; ");
         if (!p.location_name.empty()) {
             out << "moved " << p.point << (p.location_name == "t" ? " at t = " : " at parameter ") << number("%.10g", p.location)
@@ -46,6 +59,7 @@ void print_drift_points(const std::vector<golden::DriftItem>& items, std::ostrea
             if (p.section == "equilibria") out << ", eigenvalues " << number("%.2g", p.eigenvalue_move);  // pinned there only
             out << " relative";
         }
+        if (p.fragile) out << " (fragile at bless: " << p.fragile_reason << ")";
         out << "\n";
     }
 }
@@ -98,32 +112,131 @@ void check_drift_options(const std::string& variant, const std::string& candidat
     }
 }
 
+namespace {
+
+// The child process of a bless that computes the baselines with libmvec's other kernel
+// (F15_TRIGONOMETRY=sse4, read once per process by the model, so not switchable in-process):
+// F15_BLESS_NOISE_RUN names the file it writes them to.
+constexpr const char* kNoiseRunVariable = "F15_BLESS_NOISE_RUN";
+
+struct Child {
+    pid_t pid = -1;
+    std::string path;
+};
+
+Child start_kernel_noise_run(const std::string& repository) {
+    Child c;
+    if (model::trigonometry_kernel() != "libmvec AVX2") return c;  // already the SSE4 kernel (or libm): nothing else to run
+    c.path = (std::filesystem::temp_directory_path() / ("f15check-bless-sse4-" + std::to_string(::getpid()) + ".json")).string();
+    std::vector<std::string> env;
+    for (char** e = environ; *e; ++e)
+        if (std::string(*e).rfind("F15_TRIGONOMETRY=", 0) != 0 && std::string(*e).rfind(kNoiseRunVariable, 0) != 0) env.push_back(*e);
+    env.push_back("F15_TRIGONOMETRY=sse4");
+    env.push_back(std::string(kNoiseRunVariable) + "=" + c.path);
+    std::vector<char*> envp;
+    for (auto& e : env) envp.push_back(e.data());
+    envp.push_back(nullptr);
+    std::string exe = std::filesystem::read_symlink("/proc/self/exe").string(), cmd = "bless", repo_flag = "--repo", repo = repository;
+    std::vector<char*> argv = {exe.data(), cmd.data(), repo_flag.data(), repo.data(), nullptr};
+    if (posix_spawn(&c.pid, exe.c_str(), nullptr, nullptr, argv.data(), envp.data()) != 0)
+        throw std::runtime_error("cannot start the SSE4-kernel noise run (" + exe + ")");
+    return c;
+}
+
+nlohmann::json finish_kernel_noise_run(Child& c) {
+    int status = 0;
+    const pid_t pid = c.pid;
+    c.pid = -1;
+    if (waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+        std::filesystem::remove(c.path);
+        throw std::runtime_error("the SSE4-kernel noise run failed (exit " + std::to_string(WEXITSTATUS(status)) + "; its error above)");
+    }
+    std::ifstream in(c.path);
+    nlohmann::json j;
+    try {
+        j = nlohmann::json::parse(in);
+    } catch (const nlohmann::json::exception& e) {
+        std::filesystem::remove(c.path);
+        throw std::runtime_error("the SSE4-kernel noise run's results (" + c.path + ") are not JSON: " + e.what());
+    }
+    std::filesystem::remove(c.path);
+    return j;
+}
+
+}  // namespace
+
 int run_bless(const std::string& repository, bool verbose, std::ostream& out, std::ostream& err) {
+    Child child;
     try {
         if (!repository.empty()) golden::set_repository_root(repository);
+        if (const char* path = std::getenv(kNoiseRunVariable)) {
+            // A bless's noise run: the baselines with this process's kernel, written to `path`.
+            io::write_file_atomically(path, golden::compute_baselines().dump() + "\n");
+            return 0;
+        }
         const auto claims = golden::load_claims();  // a malformed claims file fails the bless
-        const auto fresh = golden::compute_baselines();
-        // A run or simulation that failed would pin a half-finished baseline: nothing is written.
-        std::string failed;
-        for (const char* section : {"equilibria", "simulations"})
-            for (const auto& [name, entry] : fresh[section].items())
-                if (entry.contains("error")) failed += "\n  " + name + ": " + entry["error"].get<std::string>();
-        if (!failed.empty()) throw std::runtime_error("runs failed, nothing written:" + failed);
+        const auto t0 = std::chrono::steady_clock::now();
+        std::vector<std::pair<std::string, double>> seconds;
+        // The model as is (a failed run stops the bless here), then, while a child process
+        // computes the baselines with libmvec's other kernel, the 50-digit truth and the literal
+        // noise in this process; then the calibration against all of them.
+        auto check = [&](const nlohmann::json& base) {
+            // A run or simulation that failed would pin a half-finished baseline: nothing is written.
+            std::string failed;
+            for (const char* section : {"equilibria", "simulations"})
+                for (const auto& [name, entry] : base[section].items())
+                    if (entry.contains("error")) failed += "\n  " + name + ": " + entry["error"].get<std::string>();
+            if (!failed.empty()) throw std::runtime_error("runs failed, nothing written:" + failed);
+            child = start_kernel_noise_run(golden::repository_root());
+        };
+        auto kernel = [&] {
+            std::vector<std::pair<std::string, nlohmann::json>> more;
+            if (child.pid > 0) {
+                more.push_back({"libmvec SSE4 kernel (F15_TRIGONOMETRY=sse4)", finish_kernel_noise_run(child)});
+                child.pid = -1;
+            }
+            return more;
+        };
+        const nlohmann::json fresh = golden::blessed_baselines(check, kernel, &seconds);
+        const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         try {
             const auto old = golden::load_baselines();
-            const auto items = golden::compare_baselines(old, fresh, claims);
-            out << "f15check bless: " << items.size() << " quantities moved against the previous baselines\n";
-            print_drift_points(items, out);
-            if (verbose) print_drift(items, out);
+            const auto cmp = golden::compare_with_baselines(old, fresh, claims);
+            out << "f15check bless: " << cmp.moves.size() << " quantities moved against the previous baselines"
+                << (cmp.fragile.empty() ? "" : ", " + std::to_string(cmp.fragile.size()) + " fragile items changed") << "\n";
+            print_drift_points(cmp.moves, out);
+            print_drift_points(cmp.fragile, out);
+            if (verbose) print_drift(cmp.moves, out);
         } catch (const std::runtime_error& e) {
             out << "f15check bless: no previous baselines (" << e.what() << ")\n";
         }
         golden::write_baselines(fresh);
+        int fragile_points = 0, truths = 0;
+        for (const auto& [section, runs] : fresh.items()) {
+            if (!runs.is_object() || section == "calibration") continue;
+            for (const auto& [name, entry] : runs.items()) {
+                if (!entry.is_object()) continue;
+                for (const char* k : {"special_points", "events"})
+                    if (entry.contains(k))
+                        for (const auto& p : entry[k]) fragile_points += p.contains("fragile"), truths += p.contains("truth");
+            }
+        }
+        out << "f15check bless: calibrated against " << fresh["calibration"]["noise"].size() << " noise runs ("
+            << joined(fresh["calibration"]["noise"].get<std::vector<std::string>>(), ", ") << "); " << fragile_points
+            << " points or events fragile; " << truths << " LP and HB with a 50-digit truth\n";
+        out << "f15check bless: " << number("%.1f", total) << " s:";
+        for (const auto& [what, s] : seconds) out << " " << what << " " << number("%.1f", s) << " s;";
+        out << "\n";
         out << "f15check bless: wrote " << golden::repository_root() << "/golden/baselines.json (" << fresh["equilibria"].size()
             << " runs, " << fresh["simulations"].size() << " simulations); review it as a diff before committing\n";
     } catch (const std::bad_alloc&) {
         throw;  // exit 3 (main.cpp)
     } catch (const std::exception& e) {
+        if (child.pid > 0) {
+            int status = 0;
+            waitpid(child.pid, &status, 0);
+            std::filesystem::remove(child.path);
+        }
         err << "f15check bless: " << e.what() << " (the old baselines are untouched)\n";
         return 2;
     }
@@ -159,13 +272,22 @@ int run_drift(const std::string& repository, const std::string& variant, const s
             golden::set_model_edit([amb, src](model::ModelVariant& v) { v.use_candidate(amb, src); }, "candidate " + candidate);
         }
         const auto fresh = golden::compute_baselines();
-        const auto items = golden::compare_baselines(baseline, fresh, claims);
+        const auto cmp = golden::compare_with_baselines(baseline, fresh, claims);
+        const auto& items = cmp.moves;
         if (const std::string m = golden::trigonometry_mismatch(baseline); !m.empty()) out << "f15check drift: note: " << m << "\n";
         out << "f15check drift" << (golden::model_edit_label().empty() ? "" : " (" + golden::model_edit_label() + ")") << ": "
             << items.size() << " quantities moved against golden/baselines.json, in " << golden::drift_points(items).size()
             << " special points, events or structural changes" << (verbose || items.empty() ? "" : " (--verbose: every quantity)") << "\n";
         print_drift_points(items, out);
         if (verbose) print_drift(items, out);
+        // Fragile items apart (bless saw their type or existence change under last-bit noise): never
+        // silently skipped, never counted as moves.
+        if (!cmp.fragile.empty()) {
+            out << "f15check drift: " << cmp.fragile.size() << " fragile items changed (marked fragile at bless: their type or "
+                << "existence changes under last-bit noise; not moves)\n";
+            print_drift_points(cmp.fragile, out);
+            if (verbose) print_drift(cmp.fragile, out);
+        }
         if (!before.empty()) {
             const auto after = golden::evaluate_claims(claims, /*tolerate_failures=*/true);
             int changed = 0;

@@ -129,3 +129,12 @@ file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/drift_skip.cmake"
   "foreach(t \"the unchanged model has no drift against golden/baselines.json\")\n"
   "  set_tests_properties(\"\${t}\" PROPERTIES SKIP_REGULAR_EXPRESSION \"exact reproduction SKIPPED\")\n"
   "endforeach()\n")
+# The calibration of drift (issue #20): noise moves nothing, edits of substance move what is
+# sensitive to them; the detection table goes to drift_calibration.json here.
+f15_add_checks(f15_drift_calibration_tests drift drift_calibration.cpp)
+target_compile_definitions(f15_drift_calibration_tests PRIVATE
+  F15_DRIFT_CALIBRATION_JSON="${CMAKE_CURRENT_BINARY_DIR}/drift_calibration.json")
+# libmvec's other kernel, chosen once per process: its own process with F15_TRIGONOMETRY=sse4.
+add_test(NAME "libmvec's other kernel (SSE4) moves nothing" COMMAND f15_drift_calibration_tests "[sse4]")
+set_tests_properties("libmvec's other kernel (SSE4) moves nothing" PROPERTIES LABELS drift ENVIRONMENT F15_TRIGONOMETRY=sse4
+  SKIP_REGULAR_EXPRESSION "SSE4 kernel SKIPPED")

@@ -3,6 +3,7 @@
 // and nothing else.
 #include <catch2/catch.hpp>
 #include <iostream>
+#include <algorithm>
 #include <functional>
 #include <set>
 
@@ -32,13 +33,21 @@ std::string first_with(const nlohmann::json& section, const char* key) {
     return "";
 }
 
-// compare_baselines(edited, pinned): the structural items and the moves it reports.
+// compare_with_baselines(edited, pinned): the structural items and the moves it reports, fragile or not.
 std::vector<f15::golden::DriftItem> moves_after(const std::function<void(nlohmann::json&)>& edit) {
     static const nlohmann::json pinned = f15::golden::load_baselines();
     static const nlohmann::json claims = f15::golden::load_claims();
     nlohmann::json edited = pinned;
     edit(edited);
-    return f15::golden::compare_baselines(edited, pinned, claims);
+    // The moves and the fragile items (a change to a point marked fragile is listed as fragile).
+    auto c = f15::golden::compare_with_baselines(edited, pinned, claims);
+    c.moves.insert(c.moves.end(), c.fragile.begin(), c.fragile.end());
+    return c.moves;
+}
+
+const nlohmann::json& claims_for_test() {
+    static const nlohmann::json c = f15::golden::load_claims();
+    return c;
 }
 
 bool names(const std::vector<f15::golden::DriftItem>& items, const std::string& text) {
@@ -52,19 +61,15 @@ bool names(const std::vector<f15::golden::DriftItem>& items, const std::string& 
 TEST_CASE("the unchanged model has no drift against golden/baselines.json", "[drift]") {
     f15::golden::set_model_edit({}, "");
     const auto baselines = f15::golden::load_baselines();
-    const auto items = f15::golden::compare_baselines(baselines, f15::golden::compute_baselines(), f15::golden::load_claims());
-    for (const auto& d : items) std::cout << "[drift] moved: " << d.what << " " << d.old_value << " -> " << d.new_value << " " << d.note << "\n";
-    // Exact reproduction is a property of one sine and cosine kernel: on a machine with another
-    // (a CPU without AVX2 gets libmvec's SSE4 kernel) last-bit differences move some pinned
-    // quantities (38 when this machine was made to use the SSE4 kernel), which says nothing of a
-    // model edit. There the moves are printed and the test is reported as skipped (CTest's
-    // SKIP_REGULAR_EXPRESSION on the line below, checks/tests/CMakeLists.txt), never as passed.
-    const std::string mismatch = f15::golden::trigonometry_mismatch(baselines);
-    if (!mismatch.empty()) {
-        std::cout << "[drift] exact reproduction SKIPPED (not comparable here): " << mismatch << "\n";
-        return;
-    }
-    CHECK(items.empty());
+    const auto c = f15::golden::compare_with_baselines(baselines, f15::golden::compute_baselines(), f15::golden::load_claims());
+    for (const auto& d : c.moves) std::cout << "[drift] moved: " << d.what << " " << d.old_value << " -> " << d.new_value << " " << d.note << "\n";
+    for (const auto& d : c.fragile) std::cout << "[drift] fragile: " << d.what << " " << d.note << " (" << d.fragile_reason << ")\n";
+    // The tolerances are calibrated against last-bit noise (issue #20): no move on any machine,
+    // whatever its sine and cosine kernel (drift_calibration.cpp tests the other kernel and
+    // literal noise). On the blessing machine the computation is bit-identical: nothing fragile
+    // changes either.
+    CHECK(c.moves.empty());
+    if (f15::golden::trigonometry_mismatch(baselines).empty()) CHECK(c.fragile.empty());
 }
 
 TEST_CASE("the Cn-delta-r correction moves the rudder runs and nothing else", "[drift]") {
@@ -157,4 +162,115 @@ TEST_CASE("compare_baselines reads every pinned quantity, run and section", "[dr
     CHECK(points[0].times_tolerance > 1);
     CHECK(points[0].state_move > 0);
     CHECK(points[0].components == 2);
+}
+
+TEST_CASE("special points are paired by type and nearest parameter, not by index", "[drift]") {
+    // One point removed from the middle of a run: one structural item (it vanished), every later
+    // point still paired with its own.
+    using nlohmann::json;
+    const json b = f15::golden::load_baselines();
+    std::string run;
+    for (const auto& [name, r] : b["equilibria"].items())
+        if (r.contains("special_points") && r["special_points"].size() >= 6 && !r.contains("fragile") &&
+            std::none_of(r["special_points"].begin(), r["special_points"].end(), [](const json& p) { return p.contains("fragile"); })) {
+            run = name;
+            break;
+        }
+    REQUIRE(!run.empty());
+    const auto items = moves_after([&](json& e) {
+        auto& pts = e["equilibria"][run]["special_points"];
+        pts.erase(pts.begin() + 2);
+    });
+    for (const auto& d : items) std::cout << "[drift] " << d.what << ": " << d.note << "\n";
+    REQUIRE(items.size() == 1);
+    CHECK(items[0].note.find("appeared") != std::string::npos);  // the pinned file lacks it: the new run has it
+    // And the other way: the new results lack one point of the pinned.
+    static const json claims = f15::golden::load_claims();
+    json fewer = b;
+    auto& pts = fewer["equilibria"][run]["special_points"];
+    pts.erase(pts.begin() + 2);
+    const auto back = f15::golden::compare_baselines(b, fewer, claims);
+    REQUIRE(back.size() == 1);
+    CHECK(back[0].note.find("vanished") != std::string::npos);
+}
+
+TEST_CASE("fragile points and counts are listed apart, compared by the looser rule", "[drift]") {
+    using nlohmann::json;
+    const json b = f15::golden::load_baselines();
+    static const json claims = f15::golden::load_claims();
+    // The fragile points bless found: reasons given, and among them low_alpha_elevator's.
+    int fragile = 0;
+    bool low_alpha = false;
+    std::string run;
+    std::size_t index = 0;
+    for (const auto& [name, r] : b["equilibria"].items())
+        for (std::size_t i = 0; i < r.value("special_points", json::array()).size(); ++i)
+            if (r["special_points"][i].contains("fragile")) {
+                ++fragile;
+                low_alpha = low_alpha || name == "low_alpha_elevator";
+                run = name;
+                index = i;
+            }
+    for (const auto& [name, r] : b["cycles"].items())
+        for (const auto& p : r.value("special_points", json::array())) fragile += p.contains("fragile");
+    std::cout << "[drift] fragile points in the baselines: " << fragile << "\n";
+    REQUIRE(!run.empty());
+    CHECK(low_alpha);
+    // A fragile point vanishing: a fragile item, not a move.
+    json without = b;
+    auto& pts = without["equilibria"][run]["special_points"];
+    pts.erase(pts.begin() + long(index));
+    const auto c = f15::golden::compare_with_baselines(b, without, claims);
+    CHECK(c.moves.empty());
+    REQUIRE(c.fragile.size() == 1);
+    CHECK(c.fragile[0].fragile_reason == b["equilibria"][run]["special_points"][index]["fragile"].get<std::string>());
+    // Present and moved beyond the looser rule (kFragileFactor x its tolerance): listed as a
+    // fragile item with the size of its move, not a move; within it: nothing.
+    json moved = b;
+    auto& p = moved["equilibria"][run]["special_points"][index];
+    const double tol = p["tolerances"]["parameter"].get<double>();
+    p["parameter"] = p["parameter"].get<double>() + 2 * f15::golden::kFragileFactor * tol;
+    const auto far = f15::golden::compare_with_baselines(b, moved, claims);
+    CHECK(far.moves.empty());
+    REQUIRE(!far.fragile.empty());  // its parameter (and, where it has a truth, its distance from the truth)
+    for (const auto& d : far.fragile) CHECK(d.point == far.fragile[0].point);
+    CHECK(far.fragile[0].component.find("parameter") == 0);
+    json near = b;
+    auto& q = near["equilibria"][run]["special_points"][index];
+    q["parameter"] = q["parameter"].get<double>() + 0.5 * f15::golden::kFragileFactor * tol;
+    const auto close = f15::golden::compare_with_baselines(b, near, claims);
+    CHECK(close.moves.empty());
+    for (const auto& d : close.fragile) CHECK(d.kind == "truth");  // only its distance from a truth, if it has one
+}
+
+TEST_CASE("malformed calibration fields are rejected naming the field", "[drift]") {
+    using nlohmann::json;
+    json b = f15::golden::load_baselines();
+    std::string run;
+    for (const auto& [name, r] : b["equilibria"].items())
+        if (!r.value("special_points", json::array()).empty()) {
+            run = name;
+            break;
+        }
+    b["equilibria"][run]["special_points"][0]["tolerances"]["parameter"] = -1.0;
+    const std::string v = f15::golden::golden_schema_violation(b, "f15check-baselines/1");
+    INFO(v);
+    CHECK(v.find("tolerances") != std::string::npos);
+    CHECK(v.find("parameter") != std::string::npos);
+    json c = f15::golden::load_baselines();
+    c["equilibria"][run]["special_points"][0]["truth"] = {{"parameter", "x"}};
+    const std::string w = f15::golden::golden_schema_violation(c, "f15check-baselines/1");
+    INFO(w);
+    CHECK(w.find("truth") != std::string::npos);
+    // A baselines file of before the calibration (no tolerances) still reads: the floors apply.
+    json old = f15::golden::load_baselines();
+    old.erase("calibration");
+    for (auto& [name, r] : old["equilibria"].items())
+        for (auto& p : r["special_points"]) {
+            p.erase("tolerances");
+            p.erase("noise_spread");
+            p.erase("truth");
+        }
+    CHECK(f15::golden::golden_schema_violation(old, "f15check-baselines/1").empty());
+    CHECK(f15::golden::compare_baselines(old, old, claims_for_test()).empty());
 }

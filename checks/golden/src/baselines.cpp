@@ -134,7 +134,9 @@ std::string trigonometry_mismatch(const json& baselines) {
     const std::string then = baselines.value("trigonometry", std::string("unrecorded"));
     if (then == here) return "";
     return "the baselines were blessed with the sine and cosine kernel '" + then + "', this machine runs '" + here +
-           "': results differ in the last bits, and some pinned quantities are sensitive to those (README, findings)";
+           "': results differ in the last bits" +
+           (baselines.contains("calibration") ? std::string(", within the tolerances bless calibrated against last-bit noise (docs/drift.md)")
+                                              : std::string(", and these baselines have no calibrated tolerances (bless again)"));
 }
 
 std::vector<SensitivityRow> transcription_sensitivity() {
