@@ -394,7 +394,7 @@ TEST_CASE("malformed golden files are rejected by their JSON Schema with the fie
         {"unknown event type", "baselines.json", [](json& d) { d["simulations"]["spin_rudder_antispin"]["events"][0]["type"] = "crash"; },
          "simulations.spin_rudder_antispin.events[0].type: \"crash\" is not allowed"},
         {"unknown top-level field", "baselines.json", [](json& d) { d["notes"] = "hand edit"; },
-         "notes: unknown field (allowed: curves, cycles, equilibria, model_edit, schema, simulations, trigonometry, written_by)"},
+         "notes: unknown field (allowed: calibration, curves, cycles, equilibria, model_edit, schema, simulations, trigonometry, written_by)"},
         {"simulations missing", "baselines.json", [](json& d) { d.erase("simulations"); }, "simulations: missing"},
     };
     const fs::path repo = temporary_repository("golden");
@@ -425,6 +425,12 @@ TEST_CASE("malformed golden files are rejected by their JSON Schema with the fie
 
 TEST_CASE("a failed bless leaves the old baselines byte-identical and no temporary file behind", "[robustness][bless]") {
     const fs::path repo = temporary_repository("bless");
+    // One run and one simulation are enough to fail or succeed: a bless computes the baselines
+    // five times (the model, the 50-digit truth, three literal-noise seeds, the other sine
+    // kernel), 90 s for the thesis's 64 runs and simulations on this machine.
+    for (const char* d : {"runs", "simulations"})
+        for (const auto& e : fs::directory_iterator(repo / "checks/f15" / d))
+            if (e.path().filename() != "spin_elevator.json" && e.path().filename() != "spin_rudder_antispin.json") fs::remove(e.path());
     const fs::path baselines = repo / "golden/baselines.json";
     // The old baselines differ from what a bless writes (a changed note), so a bless that wrote
     // anything would show.
@@ -450,9 +456,10 @@ TEST_CASE("a failed bless leaves the old baselines byte-identical and no tempora
         CHECK(snapshot(repo / "golden") == before);
     }
     SECTION("the write fails mid-way (file-size limit): the old file stays, the temporary is removed") {
-        // ulimit -f makes the write of the temporary fail part-way with EFBIG (SIGXFSZ ignored);
+        // ulimit -f (4 KB: the two-run baselines are larger) makes the write of the temporary fail
+        // part-way with EFBIG (SIGXFSZ ignored);
         // the file system's permissions cannot do it here, the tests may run as root.
-        CHECK(shell_status("trap '' XFSZ; ulimit -f 64; " + bless + " > /dev/null 2> " + err.string()) == 2);
+        CHECK(shell_status("trap '' XFSZ; ulimit -f 8; " + bless + " > /dev/null 2> " + err.string()) == 2);
         const std::string e = slurp(err);
         INFO(e);
         CHECK(e.find("write failed") != std::string::npos);

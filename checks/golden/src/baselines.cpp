@@ -1,5 +1,6 @@
 #include "f15/golden/baselines.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -95,13 +96,14 @@ json section(const RunKind& kind) {
 
 }  // namespace
 
-json compute_baselines() {
-    compute_thesis_runs(default_jobs());
+json compute_baselines(const std::vector<std::string>& kinds) {
+    compute_thesis_runs(default_jobs(), kinds);
     json b = {{"schema", "f15check-baselines/1"},
               {"written_by", "f15check bless (from a computed run; never edited by hand)"},
               {"model_edit", model_edit_label().empty() ? "none" : model_edit_label()},
               {"trigonometry", model::trigonometry_kernel()}};
-    for (const auto* kind : run_kinds()) b[kind->section()] = section(*kind);
+    for (const auto* kind : run_kinds())
+        if (kinds.empty() || std::find(kinds.begin(), kinds.end(), kind->name()) != kinds.end()) b[kind->section()] = section(*kind);
     return b;
 }
 
@@ -126,7 +128,9 @@ std::string trigonometry_mismatch(const json& baselines) {
     const std::string then = baselines.value("trigonometry", std::string("unrecorded"));
     if (then == here) return "";
     return "the baselines were blessed with the sine and cosine kernel '" + then + "', this machine runs '" + here +
-           "': results differ in the last bits, and some pinned quantities are sensitive to those (README, findings)";
+           "': results differ in the last bits" +
+           (baselines.contains("calibration") ? std::string(", within the tolerances bless calibrated against last-bit noise (docs/drift.md)")
+                                              : std::string(", and these baselines have no calibrated tolerances (bless again)"));
 }
 
 std::vector<SensitivityRow> transcription_sensitivity() {
