@@ -21,7 +21,7 @@ namespace f15::golden {
 // The calibrated tolerance: kSafetyFactor times the largest spread seen at bless.
 inline constexpr double kSafetyFactor = 10.0;
 // Bless's literal-noise seeds (the calibration test uses others).
-inline const std::vector<unsigned> kBlessNoiseSeeds = {1, 2, 3};
+inline const std::vector<unsigned> kBlessNoiseSeeds = {1, 2, 3, 4, 5};
 
 // Every literal of the fits (the variant's literal table), as a double, times 1 + k 2^-52 with k
 // in -2..2 drawn from std::mt19937(seed) (k = draw % 5 - 2: the same on every standard library).
