@@ -423,8 +423,19 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
         h << "<h2 id=\"drift\">Drift against the pinned baselines</h2>\n";
         try {
             const json pinned = golden::load_baselines();
-            const auto items = golden::compare_baselines(pinned, golden::compute_baselines(), claims);
-            h << "<p>" << items.size() << " quantities moved against golden/baselines.json (written by <code>f15check bless</code>).</p>\n";
+            const auto comparison = golden::compare_with_baselines(pinned, golden::compute_baselines(), claims);
+            const auto& items = comparison.moves;
+            h << "<p>" << items.size() << " quantities moved against golden/baselines.json (written by <code>f15check bless</code>; "
+                 "tolerances calibrated against last-bit noise, docs/drift.md).</p>\n";
+            // Points whose type or existence changes with the last bits, compared by a looser rule
+            // and listed apart: never a move, never skipped.
+            if (!comparison.fragile.empty()) {
+                h << "<details><summary>" << comparison.fragile.size()
+                  << " fragile items changed (points marked fragile at bless: their type or existence changes under "
+                     "last-bit noise)</summary><ul class=\"small\">\n";
+                for (const auto& d : comparison.fragile) h << "<li>" << esc(d.what) << (d.note.empty() ? "" : ": " + esc(d.note)) << "</li>\n";
+                h << "</ul></details>\n";
+            }
             if (const std::string m = golden::trigonometry_mismatch(pinned); !m.empty()) h << "<p><b>Note:</b> " << esc(m) << ".</p>\n";
             if (!items.empty()) {
                 h << "<table><tr><th>quantity</th><th>baseline</th><th>now</th><th>tolerance</th><th>claims</th></tr>\n";
