@@ -314,6 +314,30 @@ def fast_piece(fam_name, pi, piece, variables, slots, expansions, lanes):
     return val_lines, der_lines, batch_lines, batch_der_lines
 
 
+def piece_tests(fam_name, pieces, pi):
+    """The tests that select piece pi when the pieces are tried in order: its upper bound, and for
+    the last piece its lower bound (so that NaN, which fails every comparison, reaches the NaN at
+    the end). For every other double this selects what the full interval test selects: the pieces
+    are contiguous and ascending, so failing piece pi-1's upper test is passing piece pi's lower
+    test (checked here on the comparisons as generated)."""
+    var, tests = interval_tests(pieces[pi]["interval"])
+    lower = [t for t in tests if t[0] in (">", ">=")]
+    upper = [t for t in tests if t[0] in ("<", "<=")]
+    if pi > 0:
+        _, prev = interval_tests(pieces[pi - 1]["interval"])
+        prev_upper = [t for t in prev if t[0] in ("<", "<=")]
+        complement = {"<": ">=", "<=": ">", ">": "<=", ">=": "<"}
+        a = [exact_compare_op(*t) for t in prev_upper]
+        b = [exact_compare_op(*t) for t in lower]
+        if len(a) != 1 or len(b) != 1 or a[0][1] != b[0][1] or complement[a[0][0]] != b[0][0]:
+            raise SystemExit(f"{fam_name}: pieces {pi - 1} and {pi} are not contiguous")
+    if pi == len(pieces) - 1:
+        if upper:
+            raise SystemExit(f"{fam_name}: the last piece is bounded above")
+        return var, lower
+    return var, upper
+
+
 # The model's domain in the fits' units (alpha -20..90 deg), for the expansion centres.
 VARIABLE_RANGE = {"RAL": (-20 / 57.29577951, 90 / 57.29577951), "BETA": (-30.0, 30.0), "CL": (-0.02, 0.04)}
 
@@ -355,7 +379,7 @@ def gen_fast(fams, spec):
                 hbody += hl
                 hdbody += hdl
             else:
-                var, tests = interval_tests(p["interval"])
+                var, tests = piece_tests(name, pieces, pi)
                 cond = fast_condition(var, tests)
                 vbody.append(f"if ({cond}) {{  // listing: {p['interval'].get('listing_test', '')}")
                 vbody += ["    " + l for l in vl] + ["}"]

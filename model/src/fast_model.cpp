@@ -22,6 +22,7 @@ namespace {
 // Every step of an evaluation is inlined into its entry point (rhs, rhs_and_jacobians), so that
 // each is compiled once for the baseline and once for AVX2 (the AVX2 path, below).
 #define F15_INLINE [[gnu::always_inline]] inline
+#define F15_LAMBDA_INLINE __attribute__((always_inline))
 
 using detail::Dual;
 using detail::is_dual;
@@ -105,21 +106,23 @@ F15_INLINE void cndr_correction(double elevator_deg, double& f, double& df) {
     df = -0.5 * (6.0 * x - 6.0 * x * x) * (-0.1);
 }
 
-// The CFX blend over 20-30 deg: CFX1*F1 + CFX2*F2 with F1 + F2 = 1 (spec section 7).
-template <class T>
-F15_INLINE T cfx_blend(const T& RAL, const T& CFX1v, const T& CFX2v) {
+// The CFX blend over 20-30 deg: CFX1*F1 + CFX2*F2 with F1 + F2 = 1 (spec section 7). CFX1 and
+// CFX2 are evaluated only where they are used (cfx1(), cfx2()): below 20 deg CFX2 is not, above
+// 30 deg CFX1 is not (nor CL, its argument).
+template <class T, class Cfx1, class Cfx2>
+F15_INLINE T cfx_blend(const T& RAL, const Cfx1& cfx1, const Cfx2& cfx2) {
     static const double A1 = 20.0 / DEGRAD, A2 = 30.0 / DEGRAD;
     static const double BA = 2.0 / (-A1 * A1 * A1 + 3.0 * A1 * A2 * (A1 - A2) + A2 * A2 * A2);
     static const double BB = -3.0 * BA * (A1 + A2) / 2.0, BC = 3.0 * BA * A1 * A2;
     static const double BD = BA * A2 * A2 * (A2 - 3.0 * A1) / 2.0;
     const double r = value(RAL);
-    if (r < A1) return CFX1v;
-    if (r > A2) return CFX2v;
+    if (r < A1) return cfx1();
+    if (r > A2) return cfx2();
     // F2(RAL) = 1 - F1(RAL) exactly in the spec's algebra; computed from F1 so F1 + F2 = 1 holds.
     const double F1 = ((BA * r + BB) * r + BC) * r + BD;
     const double dF1 = (3.0 * BA * r + 2.0 * BB) * r + BC;
     const T w = lift(F1, dF1, RAL);
-    return CFX1v * w + CFX2v * (1.0 - w);
+    return cfx1() * w + cfx2() * (1.0 - w);
 }
 
 // The sines and cosines of the model's six angles, once per evaluation:
@@ -202,8 +205,8 @@ F15_INLINE Totals<double> aero_coeff(const ModelVariant& var, const ModelTables&
     if (var.cndr_corrected) cndr_correction(in[2], cndr_factor, unused_slope);
 
     const double CFZ = gen::CFZ1_h(c, H, RAL, DELESR);
-    const double CL = CFZ / CL_DIVISOR;
-    const double CFX = cfx_blend(RAL, gen::CFX1(c, CL), gen::CFX2_h(c, H, RAL, DELESR));
+    const double CFX = cfx_blend(RAL, [&]() F15_LAMBDA_INLINE { return gen::CFX1(c, CFZ / CL_DIVISOR); },
+                                 [&]() F15_LAMBDA_INLINE { return gen::CFX2_h(c, H, RAL, DELESR); });
 
     const double CFYP = gen::CFYP_h(c, H, RAL), CFYR = gen::CFYR_h(c, H, RAL);
     const double CFY = gen::CFY1_h(c, H, RAL, RABET, DELESR) * gen::EPA02L(c, BETA) + gen::CYDAD_h(c, H, RAL) * DDA +

@@ -167,7 +167,7 @@ F15_FAMILY double CFYP([[maybe_unused]] const double* E, double RAL) {
         const double h0 = E[32] + x*(E[33] + x*(E[34] + x*(E[35] + x*(E[36] + x*(E[37] + x*(E[38] + x*(E[39] + x*(E[40] + x*(E[41])))))))));
         return h0;
     }
-    if ((RAL > 0.52359998) && (RAL <= 0.610865)) {  // listing: (RAL .GE. .52359998) .AND. (RAL .LE. .610865)
+    if ((RAL <= 0.610865)) {  // listing: (RAL .GE. .52359998) .AND. (RAL .LE. .610865)
         [[maybe_unused]] const double x = RAL - (0.567232);
         const double h0 = E[42] + x*(E[43] + x*(E[44] + x*(E[45])));
         return h0;
@@ -188,7 +188,7 @@ F15_FAMILY double CFYP_d([[maybe_unused]] const double* E, double RAL, double* d
         d[0] = dh0;
         return h0;
     }
-    if ((RAL > 0.52359998) && (RAL <= 0.610865)) {
+    if ((RAL <= 0.610865)) {
         [[maybe_unused]] const double x = RAL - (0.567232);
         const double h0 = E[42] + x*(E[43] + x*(E[44] + x*(E[45])));
         const double dh0 = E[43] + x*(2.0*E[44] + x*(3.0*E[45]));
@@ -210,7 +210,7 @@ F15_FAMILY double CFYP_h([[maybe_unused]] const double* E, const double* H, [[ma
         const double h0 = H[0];
         return h0;
     }
-    if ((RAL > 0.52359998) && (RAL <= 0.610865)) {
+    if ((RAL <= 0.610865)) {
         const double h0 = H[27];
         return h0;
     }
@@ -228,7 +228,7 @@ F15_FAMILY double CFYP_hd([[maybe_unused]] const double* E, const double* H, con
         d[0] = dh0;
         return h0;
     }
-    if ((RAL > 0.52359998) && (RAL <= 0.610865)) {
+    if ((RAL <= 0.610865)) {
         const double h0 = H[27];
         const double dh0 = DH[27];
         d[0] = dh0;
@@ -249,17 +249,17 @@ F15_FAMILY double CFYR([[maybe_unused]] const double* E, double RAL) {
         const double h0 = E[47];
         return h0;
     }
-    if ((RAL >= -0.06981) && (RAL < 0.0)) {  // listing: (RAL .GE. -0.06981) .AND. (RAL .LT. 0.0)
+    if ((RAL < 0.0)) {  // listing: (RAL .GE. -0.06981) .AND. (RAL .LT. 0.0)
         [[maybe_unused]] const double x = RAL - (-0.034905);
         const double h0 = E[48] + x*(E[49] + x*(E[50] + x*(E[51])));
         return h0;
     }
-    if ((RAL >= 0.0) && (RAL < 0.523599)) {  // listing: (RAL .GE. 0.0) .AND. (RAL .LE. 0.523599)
+    if ((RAL < 0.523599)) {  // listing: (RAL .GE. 0.0) .AND. (RAL .LE. 0.523599)
         [[maybe_unused]] const double x = RAL - (0.2618);
         const double h0 = E[52] + x*(E[53] + x*(E[54] + x*(E[55] + x*(E[56] + x*(E[57] + x*(E[58] + x*(E[59])))))));
         return h0;
     }
-    if ((RAL >= 0.523599) && (RAL < 0.61087)) {  // listing: (RAL .GT. 0.523599) .AND. (RAL .LE. 0.61087)
+    if ((RAL < 0.61087)) {  // listing: (RAL .GT. 0.523599) .AND. (RAL .LE. 0.61087)
         [[maybe_unused]] const double x = RAL - (0.567235);
         const double h0 = E[60] + x*(E[61] + x*(E[62] + x*(E[63])));
         return h0;
@@ -279,21 +279,21 @@ F15_FAMILY double CFYR_d([[maybe_unused]] const double* E, double RAL, double* d
         d[0] = 0.0;
         return h0;
     }
-    if ((RAL >= -0.06981) && (RAL < 0.0)) {
+    if ((RAL < 0.0)) {
         [[maybe_unused]] const double x = RAL - (-0.034905);
         const double h0 = E[48] + x*(E[49] + x*(E[50] + x*(E[51])));
         const double dh0 = E[49] + x*(2.0*E[50] + x*(3.0*E[51]));
         d[0] = dh0;
         return h0;
     }
-    if ((RAL >= 0.0) && (RAL < 0.523599)) {
+    if ((RAL < 0.523599)) {
         [[maybe_unused]] const double x = RAL - (0.2618);
         const double h0 = E[52] + x*(E[53] + x*(E[54] + x*(E[55] + x*(E[56] + x*(E[57] + x*(E[58] + x*(E[59])))))));
         const double dh0 = E[53] + x*(2.0*E[54] + x*(3.0*E[55] + x*(4.0*E[56] + x*(5.0*E[57] + x*(6.0*E[58] + x*(7.0*E[59]))))));
         d[0] = dh0;
         return h0;
     }
-    if ((RAL >= 0.523599) && (RAL < 0.61087)) {
+    if ((RAL < 0.61087)) {
         [[maybe_unused]] const double x = RAL - (0.567235);
         const double h0 = E[60] + x*(E[61] + x*(E[62] + x*(E[63])));
         const double dh0 = E[61] + x*(2.0*E[62] + x*(3.0*E[63]));
@@ -315,15 +315,15 @@ F15_FAMILY double CFYR_h([[maybe_unused]] const double* E, const double* H, [[ma
         const double h0 = E[47];
         return h0;
     }
-    if ((RAL >= -0.06981) && (RAL < 0.0)) {
+    if ((RAL < 0.0)) {
         const double h0 = H[28];
         return h0;
     }
-    if ((RAL >= 0.0) && (RAL < 0.523599)) {
+    if ((RAL < 0.523599)) {
         const double h0 = H[13];
         return h0;
     }
-    if ((RAL >= 0.523599) && (RAL < 0.61087)) {
+    if ((RAL < 0.61087)) {
         const double h0 = H[29];
         return h0;
     }
@@ -340,19 +340,19 @@ F15_FAMILY double CFYR_hd([[maybe_unused]] const double* E, const double* H, con
         d[0] = 0.0;
         return h0;
     }
-    if ((RAL >= -0.06981) && (RAL < 0.0)) {
+    if ((RAL < 0.0)) {
         const double h0 = H[28];
         const double dh0 = DH[28];
         d[0] = dh0;
         return h0;
     }
-    if ((RAL >= 0.0) && (RAL < 0.523599)) {
+    if ((RAL < 0.523599)) {
         const double h0 = H[13];
         const double dh0 = DH[13];
         d[0] = dh0;
         return h0;
     }
-    if ((RAL >= 0.523599) && (RAL < 0.61087)) {
+    if ((RAL < 0.61087)) {
         const double h0 = H[29];
         const double dh0 = DH[29];
         d[0] = dh0;
@@ -373,7 +373,7 @@ F15_FAMILY double CYDAD([[maybe_unused]] const double* E, double RAL) {
         const double h0 = E[65] + x*(E[66] + x*(E[67] + x*(E[68] + x*(E[69] + x*(E[70] + x*(E[71] + x*(E[72] + x*(E[73]))))))));
         return h0;
     }
-    if ((RAL > 0.55851) && (RAL < 0.61087)) {  // listing: (RAL .GE. 0.55851) .AND. (RAL .LT. 0.61087)
+    if ((RAL < 0.61087)) {  // listing: (RAL .GE. 0.55851) .AND. (RAL .LT. 0.61087)
         [[maybe_unused]] const double x = RAL - (0.58469);
         const double h0 = E[74] + x*(E[75] + x*(E[76] + x*(E[77])));
         return h0;
@@ -394,7 +394,7 @@ F15_FAMILY double CYDAD_d([[maybe_unused]] const double* E, double RAL, double* 
         d[0] = dh0;
         return h0;
     }
-    if ((RAL > 0.55851) && (RAL < 0.61087)) {
+    if ((RAL < 0.61087)) {
         [[maybe_unused]] const double x = RAL - (0.58469);
         const double h0 = E[74] + x*(E[75] + x*(E[76] + x*(E[77])));
         const double dh0 = E[75] + x*(2.0*E[76] + x*(3.0*E[77]));
@@ -417,7 +417,7 @@ F15_FAMILY double CYDAD_h([[maybe_unused]] const double* E, const double* H, [[m
         const double h0 = H[7];
         return h0;
     }
-    if ((RAL > 0.55851) && (RAL < 0.61087)) {
+    if ((RAL < 0.61087)) {
         const double h0 = H[30];
         return h0;
     }
@@ -435,7 +435,7 @@ F15_FAMILY double CYDAD_hd([[maybe_unused]] const double* E, const double* H, co
         d[0] = dh0;
         return h0;
     }
-    if ((RAL > 0.55851) && (RAL < 0.61087)) {
+    if ((RAL < 0.61087)) {
         const double h0 = H[30];
         const double dh0 = DH[30];
         d[0] = dh0;
@@ -595,7 +595,7 @@ F15_FAMILY double CMLP([[maybe_unused]] const double* E, double RAL) {
         const double h0 = E[132] + x*(E[133] + x*(E[134] + x*(E[135] + x*(E[136] + x*(E[137] + x*(E[138] + x*(E[139] + x*(E[140]))))))));
         return h0;
     }
-    if ((RAL > 0.29671) && (RAL <= 0.34907)) {  // listing: (RAL .GE. 0.29671) .AND. (RAL .LT. 0.34907)
+    if ((RAL <= 0.34907)) {  // listing: (RAL .GE. 0.29671) .AND. (RAL .LT. 0.34907)
         [[maybe_unused]] const double x = RAL - (0.32289);
         const double h0 = E[141] + x*(E[142] + x*(E[143] + x*(E[144])));
         return h0;
@@ -616,7 +616,7 @@ F15_FAMILY double CMLP_d([[maybe_unused]] const double* E, double RAL, double* d
         d[0] = dh0;
         return h0;
     }
-    if ((RAL > 0.29671) && (RAL <= 0.34907)) {
+    if ((RAL <= 0.34907)) {
         [[maybe_unused]] const double x = RAL - (0.32289);
         const double h0 = E[141] + x*(E[142] + x*(E[143] + x*(E[144])));
         const double dh0 = E[142] + x*(2.0*E[143] + x*(3.0*E[144]));
@@ -639,7 +639,7 @@ F15_FAMILY double CMLP_h([[maybe_unused]] const double* E, const double* H, [[ma
         const double h0 = H[9];
         return h0;
     }
-    if ((RAL > 0.29671) && (RAL <= 0.34907)) {
+    if ((RAL <= 0.34907)) {
         const double h0 = H[32];
         return h0;
     }
@@ -657,7 +657,7 @@ F15_FAMILY double CMLP_hd([[maybe_unused]] const double* E, const double* H, con
         d[0] = dh0;
         return h0;
     }
-    if ((RAL > 0.29671) && (RAL <= 0.34907)) {
+    if ((RAL <= 0.34907)) {
         const double h0 = H[32];
         const double dh0 = DH[32];
         d[0] = dh0;
@@ -679,7 +679,7 @@ F15_FAMILY double CMLR([[maybe_unused]] const double* E, double RAL) {
         const double h0 = E[151] + x*(E[152] + x*(E[153] + x*(E[154] + x*(E[155] + x*(E[156] + x*(E[157] + x*(E[158] + x*(E[159]))))))));
         return h0;
     }
-    if ((RAL > 0.7854) && (RAL <= 0.87266)) {  // listing: (RAL .GE. 0.7854) .AND. (RAL .LE. 0.87266)
+    if ((RAL <= 0.87266)) {  // listing: (RAL .GE. 0.7854) .AND. (RAL .LE. 0.87266)
         [[maybe_unused]] const double x = RAL - (0.82903);
         const double h0 = E[160] + x*(E[161] + x*(E[162] + x*(E[163])));
         return h0;
@@ -700,7 +700,7 @@ F15_FAMILY double CMLR_d([[maybe_unused]] const double* E, double RAL, double* d
         d[0] = dh0;
         return h0;
     }
-    if ((RAL > 0.7854) && (RAL <= 0.87266)) {
+    if ((RAL <= 0.87266)) {
         [[maybe_unused]] const double x = RAL - (0.82903);
         const double h0 = E[160] + x*(E[161] + x*(E[162] + x*(E[163])));
         const double dh0 = E[161] + x*(2.0*E[162] + x*(3.0*E[163]));
@@ -723,7 +723,7 @@ F15_FAMILY double CMLR_h([[maybe_unused]] const double* E, const double* H, [[ma
         const double h0 = H[10];
         return h0;
     }
-    if ((RAL > 0.7854) && (RAL <= 0.87266)) {
+    if ((RAL <= 0.87266)) {
         const double h0 = H[33];
         return h0;
     }
@@ -741,7 +741,7 @@ F15_FAMILY double CMLR_hd([[maybe_unused]] const double* E, const double* H, con
         d[0] = dh0;
         return h0;
     }
-    if ((RAL > 0.7854) && (RAL <= 0.87266)) {
+    if ((RAL <= 0.87266)) {
         const double h0 = H[33];
         const double dh0 = DH[33];
         d[0] = dh0;
@@ -893,7 +893,7 @@ F15_FAMILY double DCLB([[maybe_unused]] const double* E, double RAL) {
         const double h0 = E[216];
         return h0;
     }
-    if ((RAL >= 0.0) && (RAL < 0.209434)) {  // listing: (RAL .GE. 0.0) .AND. (RAL .LE. 0.209434)
+    if ((RAL < 0.209434)) {  // listing: (RAL .GE. 0.0) .AND. (RAL .LE. 0.209434)
         [[maybe_unused]] const double x = RAL - (0.104717);
         const double h0 = E[217] + x*(E[218] + x*(E[219] + x*(E[220])));
         return h0;
@@ -913,7 +913,7 @@ F15_FAMILY double DCLB_d([[maybe_unused]] const double* E, double RAL, double* d
         d[0] = 0.0;
         return h0;
     }
-    if ((RAL >= 0.0) && (RAL < 0.209434)) {
+    if ((RAL < 0.209434)) {
         [[maybe_unused]] const double x = RAL - (0.104717);
         const double h0 = E[217] + x*(E[218] + x*(E[219] + x*(E[220])));
         const double dh0 = E[218] + x*(2.0*E[219] + x*(3.0*E[220]));
@@ -935,7 +935,7 @@ F15_FAMILY double DCLB_h([[maybe_unused]] const double* E, const double* H, [[ma
         const double h0 = E[216];
         return h0;
     }
-    if ((RAL >= 0.0) && (RAL < 0.209434)) {
+    if ((RAL < 0.209434)) {
         const double h0 = H[35];
         return h0;
     }
@@ -952,7 +952,7 @@ F15_FAMILY double DCLB_hd([[maybe_unused]] const double* E, const double* H, con
         d[0] = 0.0;
         return h0;
     }
-    if ((RAL >= 0.0) && (RAL < 0.209434)) {
+    if ((RAL < 0.209434)) {
         const double h0 = H[35];
         const double dh0 = DH[35];
         d[0] = dh0;
@@ -1015,7 +1015,7 @@ F15_FAMILY double CMMQ_OLD([[maybe_unused]] const double* E, double RAL) {
         const double h0 = E[234] + x*(E[235] + x*(E[236] + x*(E[237] + x*(E[238] + x*(E[239] + x*(E[240] + x*(E[241] + x*(E[242] + x*(E[243])))))))));
         return h0;
     }
-    if ((RAL >= 0.25307) && (RAL <= 0.29671)) {  // listing: (RAL .GT. 0.25307) .AND. (RAL .LT. 0.29671)
+    if ((RAL <= 0.29671)) {  // listing: (RAL .GT. 0.25307) .AND. (RAL .LT. 0.29671)
         [[maybe_unused]] const double x = RAL - (0.27489);
         const double h0 = E[244] + x*(E[245] + x*(E[246] + x*(E[247])));
         return h0;
@@ -1036,7 +1036,7 @@ F15_FAMILY double CMMQ_OLD_d([[maybe_unused]] const double* E, double RAL, doubl
         d[0] = dh0;
         return h0;
     }
-    if ((RAL >= 0.25307) && (RAL <= 0.29671)) {
+    if ((RAL <= 0.29671)) {
         [[maybe_unused]] const double x = RAL - (0.27489);
         const double h0 = E[244] + x*(E[245] + x*(E[246] + x*(E[247])));
         const double dh0 = E[245] + x*(2.0*E[246] + x*(3.0*E[247]));
@@ -1059,7 +1059,7 @@ F15_FAMILY double CMMQ_OLD_h([[maybe_unused]] const double* E, const double* H, 
         const double h0 = H[3];
         return h0;
     }
-    if ((RAL >= 0.25307) && (RAL <= 0.29671)) {
+    if ((RAL <= 0.29671)) {
         const double h0 = H[36];
         return h0;
     }
@@ -1077,7 +1077,7 @@ F15_FAMILY double CMMQ_OLD_hd([[maybe_unused]] const double* E, const double* H,
         d[0] = dh0;
         return h0;
     }
-    if ((RAL >= 0.25307) && (RAL <= 0.29671)) {
+    if ((RAL <= 0.29671)) {
         const double h0 = H[36];
         const double dh0 = DH[36];
         d[0] = dh0;
@@ -1281,7 +1281,7 @@ F15_FAMILY double CMNP([[maybe_unused]] const double* E, double RAL) {
         const double h0 = E[312] + x*(E[313] + x*(E[314] + x*(E[315] + x*(E[316] + x*(E[317] + x*(E[318] + x*(E[319] + x*(E[320] + x*(E[321])))))))));
         return h0;
     }
-    if ((RAL > 0.55851) && (RAL < 0.61087)) {  // listing: (RAL .GE. 0.55851) .AND. (RAL .LE. 0.61087)
+    if ((RAL < 0.61087)) {  // listing: (RAL .GE. 0.55851) .AND. (RAL .LE. 0.61087)
         [[maybe_unused]] const double x = RAL - (0.58469);
         const double h0 = E[322] + x*(E[323] + x*(E[324] + x*(E[325])));
         return h0;
@@ -1302,7 +1302,7 @@ F15_FAMILY double CMNP_d([[maybe_unused]] const double* E, double RAL, double* d
         d[0] = dh0;
         return h0;
     }
-    if ((RAL > 0.55851) && (RAL < 0.61087)) {
+    if ((RAL < 0.61087)) {
         [[maybe_unused]] const double x = RAL - (0.58469);
         const double h0 = E[322] + x*(E[323] + x*(E[324] + x*(E[325])));
         const double dh0 = E[323] + x*(2.0*E[324] + x*(3.0*E[325]));
@@ -1325,7 +1325,7 @@ F15_FAMILY double CMNP_h([[maybe_unused]] const double* E, const double* H, [[ma
         const double h0 = H[5];
         return h0;
     }
-    if ((RAL > 0.55851) && (RAL < 0.61087)) {
+    if ((RAL < 0.61087)) {
         const double h0 = H[37];
         return h0;
     }
@@ -1343,7 +1343,7 @@ F15_FAMILY double CMNP_hd([[maybe_unused]] const double* E, const double* H, con
         d[0] = dh0;
         return h0;
     }
-    if ((RAL > 0.55851) && (RAL < 0.61087)) {
+    if ((RAL < 0.61087)) {
         const double h0 = H[37];
         const double dh0 = DH[37];
         d[0] = dh0;
@@ -1365,17 +1365,17 @@ F15_FAMILY double CMNR([[maybe_unused]] const double* E, double RAL) {
         const double h0 = E[336];
         return h0;
     }
-    if ((RAL > -0.069813) && (RAL < 0.0)) {  // listing: (RAL .GT. -0.069813) .AND. (RAL .LT. 0.0)
+    if ((RAL < 0.0)) {  // listing: (RAL .GT. -0.069813) .AND. (RAL .LT. 0.0)
         [[maybe_unused]] const double x = RAL - (-0.034907);
         const double h0 = E[337] + x*(E[338] + x*(E[339] + x*(E[340])));
         return h0;
     }
-    if ((RAL >= 0.0) && (RAL <= 0.78539801)) {  // listing: (RAL .GE. 0.0) .AND. (RAL .LE. 0.78539801)
+    if ((RAL <= 0.78539801)) {  // listing: (RAL .GE. 0.0) .AND. (RAL .LE. 0.78539801)
         [[maybe_unused]] const double x = RAL - (0.392699);
         const double h0 = E[341] + x*(E[342] + x*(E[343] + x*(E[344] + x*(E[345] + x*(E[346] + x*(E[347] + x*(E[348])))))));
         return h0;
     }
-    if ((RAL > 0.78539801) && (RAL <= 0.95993102)) {  // listing: (RAL .GT. 0.78539801) .AND. (RAL .LT. 0.95993102)
+    if ((RAL <= 0.95993102)) {  // listing: (RAL .GT. 0.78539801) .AND. (RAL .LT. 0.95993102)
         [[maybe_unused]] const double x = RAL - (0.872665);
         const double h0 = E[349] + x*(E[350] + x*(E[351] + x*(E[352])));
         return h0;
@@ -1395,21 +1395,21 @@ F15_FAMILY double CMNR_d([[maybe_unused]] const double* E, double RAL, double* d
         d[0] = 0.0;
         return h0;
     }
-    if ((RAL > -0.069813) && (RAL < 0.0)) {
+    if ((RAL < 0.0)) {
         [[maybe_unused]] const double x = RAL - (-0.034907);
         const double h0 = E[337] + x*(E[338] + x*(E[339] + x*(E[340])));
         const double dh0 = E[338] + x*(2.0*E[339] + x*(3.0*E[340]));
         d[0] = dh0;
         return h0;
     }
-    if ((RAL >= 0.0) && (RAL <= 0.78539801)) {
+    if ((RAL <= 0.78539801)) {
         [[maybe_unused]] const double x = RAL - (0.392699);
         const double h0 = E[341] + x*(E[342] + x*(E[343] + x*(E[344] + x*(E[345] + x*(E[346] + x*(E[347] + x*(E[348])))))));
         const double dh0 = E[342] + x*(2.0*E[343] + x*(3.0*E[344] + x*(4.0*E[345] + x*(5.0*E[346] + x*(6.0*E[347] + x*(7.0*E[348]))))));
         d[0] = dh0;
         return h0;
     }
-    if ((RAL > 0.78539801) && (RAL <= 0.95993102)) {
+    if ((RAL <= 0.95993102)) {
         [[maybe_unused]] const double x = RAL - (0.872665);
         const double h0 = E[349] + x*(E[350] + x*(E[351] + x*(E[352])));
         const double dh0 = E[350] + x*(2.0*E[351] + x*(3.0*E[352]));
@@ -1431,15 +1431,15 @@ F15_FAMILY double CMNR_h([[maybe_unused]] const double* E, const double* H, [[ma
         const double h0 = E[336];
         return h0;
     }
-    if ((RAL > -0.069813) && (RAL < 0.0)) {
+    if ((RAL < 0.0)) {
         const double h0 = H[38];
         return h0;
     }
-    if ((RAL >= 0.0) && (RAL <= 0.78539801)) {
+    if ((RAL <= 0.78539801)) {
         const double h0 = H[19];
         return h0;
     }
-    if ((RAL > 0.78539801) && (RAL <= 0.95993102)) {
+    if ((RAL <= 0.95993102)) {
         const double h0 = H[39];
         return h0;
     }
@@ -1456,19 +1456,19 @@ F15_FAMILY double CMNR_hd([[maybe_unused]] const double* E, const double* H, con
         d[0] = 0.0;
         return h0;
     }
-    if ((RAL > -0.069813) && (RAL < 0.0)) {
+    if ((RAL < 0.0)) {
         const double h0 = H[38];
         const double dh0 = DH[38];
         d[0] = dh0;
         return h0;
     }
-    if ((RAL >= 0.0) && (RAL <= 0.78539801)) {
+    if ((RAL <= 0.78539801)) {
         const double h0 = H[19];
         const double dh0 = DH[19];
         d[0] = dh0;
         return h0;
     }
-    if ((RAL > 0.78539801) && (RAL <= 0.95993102)) {
+    if ((RAL <= 0.95993102)) {
         const double h0 = H[39];
         const double dh0 = DH[39];
         d[0] = dh0;
@@ -1527,7 +1527,7 @@ F15_FAMILY double EPA02S([[maybe_unused]] const double* E, double BETA) {
         const double h0 = E[364];
         return h0;
     }
-    if ((BETA >= -1.0) && (BETA <= 1.0)) {  // listing: (BETA .GE. -1.0) .AND. (BETA .LE. 1.0)
+    if ((BETA <= 1.0)) {  // listing: (BETA .GE. -1.0) .AND. (BETA .LE. 1.0)
         [[maybe_unused]] const double x = BETA - (0.0);
         const double h0 = E[365] + x*(E[366] + x*(E[367] + x*(E[368])));
         return h0;
@@ -1547,7 +1547,7 @@ F15_FAMILY double EPA02S_d([[maybe_unused]] const double* E, double BETA, double
         d[0] = 0.0;
         return h0;
     }
-    if ((BETA >= -1.0) && (BETA <= 1.0)) {
+    if ((BETA <= 1.0)) {
         [[maybe_unused]] const double x = BETA - (0.0);
         const double h0 = E[365] + x*(E[366] + x*(E[367] + x*(E[368])));
         const double dh0 = E[366] + x*(2.0*E[367] + x*(3.0*E[368]));
@@ -1570,7 +1570,7 @@ F15_FAMILY double EPA02L([[maybe_unused]] const double* E, double BETA) {
         const double h0 = E[370];
         return h0;
     }
-    if ((BETA >= -5.0) && (BETA <= 5.0)) {  // listing: (BETA .GE. -5.0) .AND. (BETA .LE. 5.0)
+    if ((BETA <= 5.0)) {  // listing: (BETA .GE. -5.0) .AND. (BETA .LE. 5.0)
         [[maybe_unused]] const double x = BETA - (0.0);
         const double h0 = E[371] + x*(E[372] + x*(E[373] + x*(E[374])));
         return h0;
@@ -1590,7 +1590,7 @@ F15_FAMILY double EPA02L_d([[maybe_unused]] const double* E, double BETA, double
         d[0] = 0.0;
         return h0;
     }
-    if ((BETA >= -5.0) && (BETA <= 5.0)) {
+    if ((BETA <= 5.0)) {
         [[maybe_unused]] const double x = BETA - (0.0);
         const double h0 = E[371] + x*(E[372] + x*(E[373] + x*(E[374])));
         const double dh0 = E[372] + x*(2.0*E[373] + x*(3.0*E[374]));
