@@ -274,7 +274,7 @@ def fast_piece(fam_name, pi, piece, variables, slots, expansions, lanes):
     offset = f"{center!r}L" if not shift else f"{center!r}L - {ld_lit(shift_text(piece, prim))}"
     lines = [f"[[maybe_unused]] const double x = {prim} - ({center!r});"]
     val_lines, der_lines, batch_lines, batch_der_lines = list(lines), list(lines), [], []
-    vterms, dterms_prim, dterms_sec = [], [], [[] for _ in secs]
+    dterms_prim, dterms_sec = [], [[] for _ in secs]
     for gi, (key, degs) in enumerate(sorted(groups.items())):
         n = max(degs)
         terms = [(sl, deg) for deg, sls in sorted(degs.items()) for sl in sls]
@@ -290,7 +290,6 @@ def fast_piece(fam_name, pi, piece, variables, slots, expansions, lanes):
         lane = lanes.add(base, n, repr(center)) if batched else None
         batch_lines.append(f"const double h{gi} = H[{lane}];" if batched else f"const double h{gi} = {h};")
         batch_der_lines.append(f"const double h{gi} = H[{lane}];" if batched else f"const double h{gi} = {h};")
-        vterms.append(f"h{gi}" + (f"*{mono}" if mono else ""))
         if n >= 1:
             der_lines.append(f"const double dh{gi} = {dh};")
             batch_der_lines.append(f"const double dh{gi} = DH[{lane}];" if batched else f"const double dh{gi} = {dh};")
@@ -299,7 +298,10 @@ def fast_piece(fam_name, pi, piece, variables, slots, expansions, lanes):
             sp = sec_partial(secs, key, j)
             if sp:
                 dterms_sec[j].append(f"h{gi}*{sp}" if sp != "1.0" else f"h{gi}")
-    value_return = "return " + (" + ".join(vterms) if vterms else "0.0") + ";"
+    # The value in Horner form in the secondary variables too (nested, variable after variable:
+    # h0 + D*(h1 + D*(h2)) rather than h0 + h1*D + h2*D*D, which multiplies each power out anew).
+    value_return = "return " + (secondary_horner(
+        {key: f"h{gi}" for gi, (key, _) in enumerate(sorted(groups.items()))}, secs) if groups else "0.0") + ";"
     partials = ["d[0] = " + (" + ".join(dterms_prim) if dterms_prim else "0.0") + ";"]
     for j in range(len(secs)):
         partials.append(f"d[{j + 1}] = " + (" + ".join(dterms_sec[j]) if dterms_sec[j] else "0.0") + ";")
@@ -312,6 +314,20 @@ def fast_piece(fam_name, pi, piece, variables, slots, expansions, lanes):
     batch_lines.append(value_return)
     batch_der_lines += partials + [value_return]
     return val_lines, der_lines, batch_lines, batch_der_lines
+
+
+def secondary_horner(terms, variables):
+    """A polynomial in `variables` from its terms {powers tuple: coefficient expression}, in
+    nested Horner form: Horner in the first variable, each coefficient a polynomial in the rest."""
+    if not variables:
+        return terms[()]
+    by_power = {}
+    for key, expr in terms.items():
+        by_power.setdefault(key[0], {})[key[1:]] = expr
+    coeffs = [None] * (max(by_power) + 1)
+    for power, sub in by_power.items():
+        coeffs[power] = secondary_horner(sub, variables[1:])
+    return horner(coeffs, variables[0])
 
 
 def piece_tests(fam_name, pieces, pi):

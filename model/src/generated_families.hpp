@@ -30,7 +30,7 @@ F15_FAMILY double CFZ1([[maybe_unused]] const double* E, double RAL, double DELE
     const double h0 = E[0] + x*(E[1] + x*(E[2] + x*(E[3] + x*(E[4]))));
     const double h1 = E[5];
     const double h2 = E[6];
-    return h0 + h1*DELESR + h2*DELESR*DELESR;
+    return h0 + DELESR*(h1 + DELESR*(h2));
 }
 
 F15_FAMILY double CFZ1_d([[maybe_unused]] const double* E, double RAL, double DELESR, double* d) {
@@ -41,14 +41,14 @@ F15_FAMILY double CFZ1_d([[maybe_unused]] const double* E, double RAL, double DE
     const double h2 = E[6];
     d[0] = dh0;
     d[1] = h1 + h2*2.0*DELESR;
-    return h0 + h1*DELESR + h2*DELESR*DELESR;
+    return h0 + DELESR*(h1 + DELESR*(h2));
 }
 
 F15_FAMILY double CFZ1_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL, double DELESR) {
     const double h0 = H[25];
     const double h1 = E[5];
     const double h2 = E[6];
-    return h0 + h1*DELESR + h2*DELESR*DELESR;
+    return h0 + DELESR*(h1 + DELESR*(h2));
 }
 
 F15_FAMILY double CFZ1_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double DELESR, double* d) {
@@ -58,7 +58,7 @@ F15_FAMILY double CFZ1_hd([[maybe_unused]] const double* E, const double* H, con
     const double h2 = E[6];
     d[0] = dh0;
     d[1] = h1 + h2*2.0*DELESR;
-    return h0 + h1*DELESR + h2*DELESR*DELESR;
+    return h0 + DELESR*(h1 + DELESR*(h2));
 }
 
 F15_FAMILY double CFX1([[maybe_unused]] const double* E, double CL) {
@@ -80,7 +80,7 @@ F15_FAMILY double CFX2([[maybe_unused]] const double* E, double RAL, double DELE
     const double h0 = E[12] + x*(E[13] + x*(E[14] + x*(E[15] + x*(E[16]))));
     const double h1 = E[17];
     const double h2 = E[18];
-    return h0 + h1*DELESR + h2*DELESR*DELESR;
+    return h0 + DELESR*(h1 + DELESR*(h2));
 }
 
 F15_FAMILY double CFX2_d([[maybe_unused]] const double* E, double RAL, double DELESR, double* d) {
@@ -91,14 +91,14 @@ F15_FAMILY double CFX2_d([[maybe_unused]] const double* E, double RAL, double DE
     const double h2 = E[18];
     d[0] = dh0;
     d[1] = h1 + h2*2.0*DELESR;
-    return h0 + h1*DELESR + h2*DELESR*DELESR;
+    return h0 + DELESR*(h1 + DELESR*(h2));
 }
 
 F15_FAMILY double CFX2_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL, double DELESR) {
     const double h0 = H[26];
     const double h1 = E[17];
     const double h2 = E[18];
-    return h0 + h1*DELESR + h2*DELESR*DELESR;
+    return h0 + DELESR*(h1 + DELESR*(h2));
 }
 
 F15_FAMILY double CFX2_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double DELESR, double* d) {
@@ -108,7 +108,7 @@ F15_FAMILY double CFX2_hd([[maybe_unused]] const double* E, const double* H, con
     const double h2 = E[18];
     d[0] = dh0;
     d[1] = h1 + h2*2.0*DELESR;
-    return h0 + h1*DELESR + h2*DELESR*DELESR;
+    return h0 + DELESR*(h1 + DELESR*(h2));
 }
 
 F15_FAMILY double CFY1([[maybe_unused]] const double* E, double RAL, double RABET, double DELESR) {
@@ -118,7 +118,7 @@ F15_FAMILY double CFY1([[maybe_unused]] const double* E, double RAL, double RABE
     const double h2 = E[28] + x*(E[29]);
     const double h3 = E[30];
     const double h4 = E[31];
-    return h0 + h1*DELESR + h2*RABET + h3*RABET*DELESR + h4*RABET*RABET;
+    return h0 + DELESR*(h1) + RABET*(h2 + DELESR*(h3) + RABET*(h4));
 }
 
 F15_FAMILY double CFY1_d([[maybe_unused]] const double* E, double RAL, double RABET, double DELESR, double* d) {
@@ -134,7 +134,7 @@ F15_FAMILY double CFY1_d([[maybe_unused]] const double* E, double RAL, double RA
     d[0] = dh0 + dh1*DELESR + dh2*RABET;
     d[1] = h2 + h3*DELESR + h4*2.0*RABET;
     d[2] = h1 + h3*RABET;
-    return h0 + h1*DELESR + h2*RABET + h3*RABET*DELESR + h4*RABET*RABET;
+    return h0 + DELESR*(h1) + RABET*(h2 + DELESR*(h3) + RABET*(h4));
 }
 
 F15_FAMILY double CFY1_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL, double RABET, double DELESR) {
@@ -143,7 +143,7 @@ F15_FAMILY double CFY1_h([[maybe_unused]] const double* E, const double* H, [[ma
     const double h2 = H[46];
     const double h3 = E[30];
     const double h4 = E[31];
-    return h0 + h1*DELESR + h2*RABET + h3*RABET*DELESR + h4*RABET*RABET;
+    return h0 + DELESR*(h1) + RABET*(h2 + DELESR*(h3) + RABET*(h4));
 }
 
 F15_FAMILY double CFY1_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double RABET, double DELESR, double* d) {
@@ -158,7 +158,7 @@ F15_FAMILY double CFY1_hd([[maybe_unused]] const double* E, const double* H, con
     d[0] = dh0 + dh1*DELESR + dh2*RABET;
     d[1] = h2 + h3*DELESR + h4*2.0*RABET;
     d[2] = h1 + h3*RABET;
-    return h0 + h1*DELESR + h2*RABET + h3*RABET*DELESR + h4*RABET*RABET;
+    return h0 + DELESR*(h1) + RABET*(h2 + DELESR*(h3) + RABET*(h4));
 }
 
 F15_FAMILY double CFYP([[maybe_unused]] const double* E, double RAL) {
@@ -457,7 +457,7 @@ F15_FAMILY double CYDRD([[maybe_unused]] const double* E, double RAL, double RAR
     const double h1 = E[96] + x*(E[97]);
     const double h2 = E[98];
     const double h3 = E[99];
-    return h0 + h1*RARUD + h2*RARUD*RARUD + h3*RARUD*RARUD*RARUD;
+    return h0 + RARUD*(h1 + RARUD*(h2 + RARUD*(h3)));
 }
 
 F15_FAMILY double CYDRD_d([[maybe_unused]] const double* E, double RAL, double RARUD, double* d) {
@@ -470,7 +470,7 @@ F15_FAMILY double CYDRD_d([[maybe_unused]] const double* E, double RAL, double R
     const double h3 = E[99];
     d[0] = dh0 + dh1*RARUD;
     d[1] = h1 + h2*2.0*RARUD + h3*3.0*RARUD*RARUD;
-    return h0 + h1*RARUD + h2*RARUD*RARUD + h3*RARUD*RARUD*RARUD;
+    return h0 + RARUD*(h1 + RARUD*(h2 + RARUD*(h3)));
 }
 
 F15_FAMILY double CYDRD_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL, double RARUD) {
@@ -478,7 +478,7 @@ F15_FAMILY double CYDRD_h([[maybe_unused]] const double* E, const double* H, [[m
     const double h1 = H[47];
     const double h2 = E[98];
     const double h3 = E[99];
-    return h0 + h1*RARUD + h2*RARUD*RARUD + h3*RARUD*RARUD*RARUD;
+    return h0 + RARUD*(h1 + RARUD*(h2 + RARUD*(h3)));
 }
 
 F15_FAMILY double CYDRD_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double RARUD, double* d) {
@@ -490,7 +490,7 @@ F15_FAMILY double CYDRD_hd([[maybe_unused]] const double* E, const double* H, co
     const double h3 = E[99];
     d[0] = dh0 + dh1*RARUD;
     d[1] = h1 + h2*2.0*RARUD + h3*3.0*RARUD*RARUD;
-    return h0 + h1*RARUD + h2*RARUD*RARUD + h3*RARUD*RARUD*RARUD;
+    return h0 + RARUD*(h1 + RARUD*(h2 + RARUD*(h3)));
 }
 
 F15_FAMILY double CYDTD([[maybe_unused]] const double* E, double RAL, double DELESR) {
@@ -501,7 +501,7 @@ F15_FAMILY double CYDTD([[maybe_unused]] const double* E, double RAL, double DEL
     const double h3 = E[116] + x*(E[117]);
     const double h4 = E[118];
     const double h5 = E[119];
-    return h0 + h1*DELESR + h2*DELESR*DELESR + h3*DELESR*DELESR*DELESR + h4*DELESR*DELESR*DELESR*DELESR + h5*DELESR*DELESR*DELESR*DELESR*DELESR;
+    return h0 + DELESR*(h1 + DELESR*(h2 + DELESR*(h3 + DELESR*(h4 + DELESR*(h5)))));
 }
 
 F15_FAMILY double CYDTD_d([[maybe_unused]] const double* E, double RAL, double DELESR, double* d) {
@@ -518,7 +518,7 @@ F15_FAMILY double CYDTD_d([[maybe_unused]] const double* E, double RAL, double D
     const double h5 = E[119];
     d[0] = dh0 + dh1*DELESR + dh2*DELESR*DELESR + dh3*DELESR*DELESR*DELESR;
     d[1] = h1 + h2*2.0*DELESR + h3*3.0*DELESR*DELESR + h4*4.0*DELESR*DELESR*DELESR + h5*5.0*DELESR*DELESR*DELESR*DELESR;
-    return h0 + h1*DELESR + h2*DELESR*DELESR + h3*DELESR*DELESR*DELESR + h4*DELESR*DELESR*DELESR*DELESR + h5*DELESR*DELESR*DELESR*DELESR*DELESR;
+    return h0 + DELESR*(h1 + DELESR*(h2 + DELESR*(h3 + DELESR*(h4 + DELESR*(h5)))));
 }
 
 F15_FAMILY double CYDTD_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL, double DELESR) {
@@ -528,7 +528,7 @@ F15_FAMILY double CYDTD_h([[maybe_unused]] const double* E, const double* H, [[m
     const double h3 = H[48];
     const double h4 = E[118];
     const double h5 = E[119];
-    return h0 + h1*DELESR + h2*DELESR*DELESR + h3*DELESR*DELESR*DELESR + h4*DELESR*DELESR*DELESR*DELESR + h5*DELESR*DELESR*DELESR*DELESR*DELESR;
+    return h0 + DELESR*(h1 + DELESR*(h2 + DELESR*(h3 + DELESR*(h4 + DELESR*(h5)))));
 }
 
 F15_FAMILY double CYDTD_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double DELESR, double* d) {
@@ -544,7 +544,7 @@ F15_FAMILY double CYDTD_hd([[maybe_unused]] const double* E, const double* H, co
     const double h5 = E[119];
     d[0] = dh0 + dh1*DELESR + dh2*DELESR*DELESR + dh3*DELESR*DELESR*DELESR;
     d[1] = h1 + h2*2.0*DELESR + h3*3.0*DELESR*DELESR + h4*4.0*DELESR*DELESR*DELESR + h5*5.0*DELESR*DELESR*DELESR*DELESR;
-    return h0 + h1*DELESR + h2*DELESR*DELESR + h3*DELESR*DELESR*DELESR + h4*DELESR*DELESR*DELESR*DELESR + h5*DELESR*DELESR*DELESR*DELESR*DELESR;
+    return h0 + DELESR*(h1 + DELESR*(h2 + DELESR*(h3 + DELESR*(h4 + DELESR*(h5)))));
 }
 
 F15_FAMILY double CML1([[maybe_unused]] const double* E, double RAL, double RABET) {
@@ -553,7 +553,7 @@ F15_FAMILY double CML1([[maybe_unused]] const double* E, double RAL, double RABE
     const double h1 = E[128] + x*(E[129]);
     const double h2 = E[130];
     const double h3 = E[131];
-    return h0 + h1*RABET + h2*RABET*RABET + h3*RABET*RABET*RABET;
+    return h0 + RABET*(h1 + RABET*(h2 + RABET*(h3)));
 }
 
 F15_FAMILY double CML1_d([[maybe_unused]] const double* E, double RAL, double RABET, double* d) {
@@ -566,7 +566,7 @@ F15_FAMILY double CML1_d([[maybe_unused]] const double* E, double RAL, double RA
     const double h3 = E[131];
     d[0] = dh0 + dh1*RABET;
     d[1] = h1 + h2*2.0*RABET + h3*3.0*RABET*RABET;
-    return h0 + h1*RABET + h2*RABET*RABET + h3*RABET*RABET*RABET;
+    return h0 + RABET*(h1 + RABET*(h2 + RABET*(h3)));
 }
 
 F15_FAMILY double CML1_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL, double RABET) {
@@ -574,7 +574,7 @@ F15_FAMILY double CML1_h([[maybe_unused]] const double* E, const double* H, [[ma
     const double h1 = H[49];
     const double h2 = E[130];
     const double h3 = E[131];
-    return h0 + h1*RABET + h2*RABET*RABET + h3*RABET*RABET*RABET;
+    return h0 + RABET*(h1 + RABET*(h2 + RABET*(h3)));
 }
 
 F15_FAMILY double CML1_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double RABET, double* d) {
@@ -586,7 +586,7 @@ F15_FAMILY double CML1_hd([[maybe_unused]] const double* E, const double* H, con
     const double h3 = E[131];
     d[0] = dh0 + dh1*RABET;
     d[1] = h1 + h2*2.0*RABET + h3*3.0*RABET*RABET;
-    return h0 + h1*RABET + h2*RABET*RABET + h3*RABET*RABET*RABET;
+    return h0 + RABET*(h1 + RABET*(h2 + RABET*(h3)));
 }
 
 F15_FAMILY double CMLP([[maybe_unused]] const double* E, double RAL) {
@@ -761,7 +761,7 @@ F15_FAMILY double CLDAD([[maybe_unused]] const double* E, double RAL, double DEL
     [[maybe_unused]] const double x = RAL - (0.610865);
     const double h0 = E[174] + x*(E[175] + x*(E[176] + x*(E[177] + x*(E[178] + x*(E[179] + x*(E[180] + x*(E[181])))))));
     const double h1 = E[182] + x*(E[183]);
-    return h0 + h1*DELESR;
+    return h0 + DELESR*(h1);
 }
 
 F15_FAMILY double CLDAD_d([[maybe_unused]] const double* E, double RAL, double DELESR, double* d) {
@@ -772,13 +772,13 @@ F15_FAMILY double CLDAD_d([[maybe_unused]] const double* E, double RAL, double D
     const double dh1 = E[183];
     d[0] = dh0 + dh1*DELESR;
     d[1] = h1;
-    return h0 + h1*DELESR;
+    return h0 + DELESR*(h1);
 }
 
 F15_FAMILY double CLDAD_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL, double DELESR) {
     const double h0 = H[16];
     const double h1 = H[50];
-    return h0 + h1*DELESR;
+    return h0 + DELESR*(h1);
 }
 
 F15_FAMILY double CLDAD_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double DELESR, double* d) {
@@ -788,7 +788,7 @@ F15_FAMILY double CLDAD_hd([[maybe_unused]] const double* E, const double* H, co
     const double dh1 = DH[50];
     d[0] = dh0 + dh1*DELESR;
     d[1] = h1;
-    return h0 + h1*DELESR;
+    return h0 + DELESR*(h1);
 }
 
 F15_FAMILY double CLDRD([[maybe_unused]] const double* E, double RAL, double RARUD) {
@@ -797,7 +797,7 @@ F15_FAMILY double CLDRD([[maybe_unused]] const double* E, double RAL, double RAR
     const double h1 = E[192] + x*(E[193]);
     const double h2 = E[194];
     const double h3 = E[195];
-    return h0 + h1*RARUD + h2*RARUD*RARUD + h3*RARUD*RARUD*RARUD;
+    return h0 + RARUD*(h1 + RARUD*(h2 + RARUD*(h3)));
 }
 
 F15_FAMILY double CLDRD_d([[maybe_unused]] const double* E, double RAL, double RARUD, double* d) {
@@ -810,7 +810,7 @@ F15_FAMILY double CLDRD_d([[maybe_unused]] const double* E, double RAL, double R
     const double h3 = E[195];
     d[0] = dh0 + dh1*RARUD;
     d[1] = h1 + h2*2.0*RARUD + h3*3.0*RARUD*RARUD;
-    return h0 + h1*RARUD + h2*RARUD*RARUD + h3*RARUD*RARUD*RARUD;
+    return h0 + RARUD*(h1 + RARUD*(h2 + RARUD*(h3)));
 }
 
 F15_FAMILY double CLDRD_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL, double RARUD) {
@@ -818,7 +818,7 @@ F15_FAMILY double CLDRD_h([[maybe_unused]] const double* E, const double* H, [[m
     const double h1 = H[51];
     const double h2 = E[194];
     const double h3 = E[195];
-    return h0 + h1*RARUD + h2*RARUD*RARUD + h3*RARUD*RARUD*RARUD;
+    return h0 + RARUD*(h1 + RARUD*(h2 + RARUD*(h3)));
 }
 
 F15_FAMILY double CLDRD_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double RARUD, double* d) {
@@ -830,7 +830,7 @@ F15_FAMILY double CLDRD_hd([[maybe_unused]] const double* E, const double* H, co
     const double h3 = E[195];
     d[0] = dh0 + dh1*RARUD;
     d[1] = h1 + h2*2.0*RARUD + h3*3.0*RARUD*RARUD;
-    return h0 + h1*RARUD + h2*RARUD*RARUD + h3*RARUD*RARUD*RARUD;
+    return h0 + RARUD*(h1 + RARUD*(h2 + RARUD*(h3)));
 }
 
 F15_FAMILY double CLDTD([[maybe_unused]] const double* E, double RAL, double DELESR) {
@@ -841,7 +841,7 @@ F15_FAMILY double CLDTD([[maybe_unused]] const double* E, double RAL, double DEL
     const double h3 = E[212] + x*(E[213]);
     const double h4 = E[214];
     const double h5 = E[215];
-    return h0 + h1*DELESR + h2*DELESR*DELESR + h3*DELESR*DELESR*DELESR + h4*DELESR*DELESR*DELESR*DELESR + h5*DELESR*DELESR*DELESR*DELESR*DELESR;
+    return h0 + DELESR*(h1 + DELESR*(h2 + DELESR*(h3 + DELESR*(h4 + DELESR*(h5)))));
 }
 
 F15_FAMILY double CLDTD_d([[maybe_unused]] const double* E, double RAL, double DELESR, double* d) {
@@ -858,7 +858,7 @@ F15_FAMILY double CLDTD_d([[maybe_unused]] const double* E, double RAL, double D
     const double h5 = E[215];
     d[0] = dh0 + dh1*DELESR + dh2*DELESR*DELESR + dh3*DELESR*DELESR*DELESR;
     d[1] = h1 + h2*2.0*DELESR + h3*3.0*DELESR*DELESR + h4*4.0*DELESR*DELESR*DELESR + h5*5.0*DELESR*DELESR*DELESR*DELESR;
-    return h0 + h1*DELESR + h2*DELESR*DELESR + h3*DELESR*DELESR*DELESR + h4*DELESR*DELESR*DELESR*DELESR + h5*DELESR*DELESR*DELESR*DELESR*DELESR;
+    return h0 + DELESR*(h1 + DELESR*(h2 + DELESR*(h3 + DELESR*(h4 + DELESR*(h5)))));
 }
 
 F15_FAMILY double CLDTD_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL, double DELESR) {
@@ -868,7 +868,7 @@ F15_FAMILY double CLDTD_h([[maybe_unused]] const double* E, const double* H, [[m
     const double h3 = H[52];
     const double h4 = E[214];
     const double h5 = E[215];
-    return h0 + h1*DELESR + h2*DELESR*DELESR + h3*DELESR*DELESR*DELESR + h4*DELESR*DELESR*DELESR*DELESR + h5*DELESR*DELESR*DELESR*DELESR*DELESR;
+    return h0 + DELESR*(h1 + DELESR*(h2 + DELESR*(h3 + DELESR*(h4 + DELESR*(h5)))));
 }
 
 F15_FAMILY double CLDTD_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double DELESR, double* d) {
@@ -884,7 +884,7 @@ F15_FAMILY double CLDTD_hd([[maybe_unused]] const double* E, const double* H, co
     const double h5 = E[215];
     d[0] = dh0 + dh1*DELESR + dh2*DELESR*DELESR + dh3*DELESR*DELESR*DELESR;
     d[1] = h1 + h2*2.0*DELESR + h3*3.0*DELESR*DELESR + h4*4.0*DELESR*DELESR*DELESR + h5*5.0*DELESR*DELESR*DELESR*DELESR;
-    return h0 + h1*DELESR + h2*DELESR*DELESR + h3*DELESR*DELESR*DELESR + h4*DELESR*DELESR*DELESR*DELESR + h5*DELESR*DELESR*DELESR*DELESR*DELESR;
+    return h0 + DELESR*(h1 + DELESR*(h2 + DELESR*(h3 + DELESR*(h4 + DELESR*(h5)))));
 }
 
 F15_FAMILY double DCLB([[maybe_unused]] const double* E, double RAL) {
@@ -973,7 +973,7 @@ F15_FAMILY double CMM1([[maybe_unused]] const double* E, double RAL, double DELE
     const double h1 = E[230] + x*(E[231]);
     const double h2 = E[232];
     const double h3 = E[233];
-    return h0 + h1*DELESR + h2*DELESR*DELESR + h3*DELESR*DELESR*DELESR;
+    return h0 + DELESR*(h1 + DELESR*(h2 + DELESR*(h3)));
 }
 
 F15_FAMILY double CMM1_d([[maybe_unused]] const double* E, double RAL, double DELESR, double* d) {
@@ -986,7 +986,7 @@ F15_FAMILY double CMM1_d([[maybe_unused]] const double* E, double RAL, double DE
     const double h3 = E[233];
     d[0] = dh0 + dh1*DELESR;
     d[1] = h1 + h2*2.0*DELESR + h3*3.0*DELESR*DELESR;
-    return h0 + h1*DELESR + h2*DELESR*DELESR + h3*DELESR*DELESR*DELESR;
+    return h0 + DELESR*(h1 + DELESR*(h2 + DELESR*(h3)));
 }
 
 F15_FAMILY double CMM1_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL, double DELESR) {
@@ -994,7 +994,7 @@ F15_FAMILY double CMM1_h([[maybe_unused]] const double* E, const double* H, [[ma
     const double h1 = H[53];
     const double h2 = E[232];
     const double h3 = E[233];
-    return h0 + h1*DELESR + h2*DELESR*DELESR + h3*DELESR*DELESR*DELESR;
+    return h0 + DELESR*(h1 + DELESR*(h2 + DELESR*(h3)));
 }
 
 F15_FAMILY double CMM1_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double DELESR, double* d) {
@@ -1006,7 +1006,7 @@ F15_FAMILY double CMM1_hd([[maybe_unused]] const double* E, const double* H, con
     const double h3 = E[233];
     d[0] = dh0 + dh1*DELESR;
     d[1] = h1 + h2*2.0*DELESR + h3*3.0*DELESR*DELESR;
-    return h0 + h1*DELESR + h2*DELESR*DELESR + h3*DELESR*DELESR*DELESR;
+    return h0 + DELESR*(h1 + DELESR*(h2 + DELESR*(h3)));
 }
 
 F15_FAMILY double CMMQ_OLD([[maybe_unused]] const double* E, double RAL) {
@@ -1102,7 +1102,7 @@ F15_FAMILY double CMN1([[maybe_unused]] const double* E, double RAL, double RABE
     const double h4 = E[272] + x*(E[273] + x*(E[274]));
     const double h5 = E[275] + x*(E[276] + x*(E[277]));
     const double h6 = E[278];
-    return h0 + h1*DELESR + h2*DELESR*DELESR + h3*RABET + h4*RABET*DELESR + h5*RABET*RABET + h6*RABET*RABET*RABET;
+    return h0 + DELESR*(h1 + DELESR*(h2)) + RABET*(h3 + DELESR*(h4) + RABET*(h5 + RABET*(h6)));
 }
 
 F15_FAMILY double CMN1_d([[maybe_unused]] const double* E, double RAL, double RABET, double DELESR, double* d) {
@@ -1123,7 +1123,7 @@ F15_FAMILY double CMN1_d([[maybe_unused]] const double* E, double RAL, double RA
     d[0] = dh0 + dh1*DELESR + dh2*DELESR*DELESR + dh3*RABET + dh4*RABET*DELESR + dh5*RABET*RABET;
     d[1] = h3 + h4*DELESR + h5*2.0*RABET + h6*3.0*RABET*RABET;
     d[2] = h1 + h2*2.0*DELESR + h4*RABET;
-    return h0 + h1*DELESR + h2*DELESR*DELESR + h3*RABET + h4*RABET*DELESR + h5*RABET*RABET + h6*RABET*RABET*RABET;
+    return h0 + DELESR*(h1 + DELESR*(h2)) + RABET*(h3 + DELESR*(h4) + RABET*(h5 + RABET*(h6)));
 }
 
 F15_FAMILY double CMN1_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL, double RABET, double DELESR) {
@@ -1134,7 +1134,7 @@ F15_FAMILY double CMN1_h([[maybe_unused]] const double* E, const double* H, [[ma
     const double h4 = H[43];
     const double h5 = H[44];
     const double h6 = E[278];
-    return h0 + h1*DELESR + h2*DELESR*DELESR + h3*RABET + h4*RABET*DELESR + h5*RABET*RABET + h6*RABET*RABET*RABET;
+    return h0 + DELESR*(h1 + DELESR*(h2)) + RABET*(h3 + DELESR*(h4) + RABET*(h5 + RABET*(h6)));
 }
 
 F15_FAMILY double CMN1_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double RABET, double DELESR, double* d) {
@@ -1154,7 +1154,7 @@ F15_FAMILY double CMN1_hd([[maybe_unused]] const double* E, const double* H, con
     d[0] = dh0 + dh1*DELESR + dh2*DELESR*DELESR + dh3*RABET + dh4*RABET*DELESR + dh5*RABET*RABET;
     d[1] = h3 + h4*DELESR + h5*2.0*RABET + h6*3.0*RABET*RABET;
     d[2] = h1 + h2*2.0*DELESR + h4*RABET;
-    return h0 + h1*DELESR + h2*DELESR*DELESR + h3*RABET + h4*RABET*DELESR + h5*RABET*RABET + h6*RABET*RABET*RABET;
+    return h0 + DELESR*(h1 + DELESR*(h2)) + RABET*(h3 + DELESR*(h4) + RABET*(h5 + RABET*(h6)));
 }
 
 F15_FAMILY double CNDRD([[maybe_unused]] const double* E, double RAL, double RBETA, double RARUD, double DELESR) {
@@ -1170,7 +1170,7 @@ F15_FAMILY double CNDRD([[maybe_unused]] const double* E, double RAL, double RBE
     const double h8 = E[299];
     const double h9 = E[300];
     const double h10 = E[301];
-    return h0 + h1*DELESR + h2*RARUD + h3*RARUD*DELESR + h4*RARUD*RARUD + h5*RARUD*RARUD*RARUD + h6*RBETA + h7*RBETA*DELESR + h8*RBETA*RARUD + h9*RBETA*RBETA + h10*RBETA*RBETA*RBETA;
+    return h0 + DELESR*(h1) + RARUD*(h2 + DELESR*(h3) + RARUD*(h4 + RARUD*(h5))) + RBETA*(h6 + DELESR*(h7) + RARUD*(h8) + RBETA*(h9 + RBETA*(h10)));
 }
 
 F15_FAMILY double CNDRD_d([[maybe_unused]] const double* E, double RAL, double RBETA, double RARUD, double DELESR, double* d) {
@@ -1195,7 +1195,7 @@ F15_FAMILY double CNDRD_d([[maybe_unused]] const double* E, double RAL, double R
     d[1] = h6 + h7*DELESR + h8*RARUD + h9*2.0*RBETA + h10*3.0*RBETA*RBETA;
     d[2] = h2 + h3*DELESR + h4*2.0*RARUD + h5*3.0*RARUD*RARUD + h8*RBETA;
     d[3] = h1 + h3*RARUD + h7*RBETA;
-    return h0 + h1*DELESR + h2*RARUD + h3*RARUD*DELESR + h4*RARUD*RARUD + h5*RARUD*RARUD*RARUD + h6*RBETA + h7*RBETA*DELESR + h8*RBETA*RARUD + h9*RBETA*RBETA + h10*RBETA*RBETA*RBETA;
+    return h0 + DELESR*(h1) + RARUD*(h2 + DELESR*(h3) + RARUD*(h4 + RARUD*(h5))) + RBETA*(h6 + DELESR*(h7) + RARUD*(h8) + RBETA*(h9 + RBETA*(h10)));
 }
 
 F15_FAMILY double CNDRD_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL, double RBETA, double RARUD, double DELESR) {
@@ -1210,7 +1210,7 @@ F15_FAMILY double CNDRD_h([[maybe_unused]] const double* E, const double* H, [[m
     const double h8 = E[299];
     const double h9 = E[300];
     const double h10 = E[301];
-    return h0 + h1*DELESR + h2*RARUD + h3*RARUD*DELESR + h4*RARUD*RARUD + h5*RARUD*RARUD*RARUD + h6*RBETA + h7*RBETA*DELESR + h8*RBETA*RARUD + h9*RBETA*RBETA + h10*RBETA*RBETA*RBETA;
+    return h0 + DELESR*(h1) + RARUD*(h2 + DELESR*(h3) + RARUD*(h4 + RARUD*(h5))) + RBETA*(h6 + DELESR*(h7) + RARUD*(h8) + RBETA*(h9 + RBETA*(h10)));
 }
 
 F15_FAMILY double CNDRD_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double RBETA, double RARUD, double DELESR, double* d) {
@@ -1234,7 +1234,7 @@ F15_FAMILY double CNDRD_hd([[maybe_unused]] const double* E, const double* H, co
     d[1] = h6 + h7*DELESR + h8*RARUD + h9*2.0*RBETA + h10*3.0*RBETA*RBETA;
     d[2] = h2 + h3*DELESR + h4*2.0*RARUD + h5*3.0*RARUD*RARUD + h8*RBETA;
     d[3] = h1 + h3*RARUD + h7*RBETA;
-    return h0 + h1*DELESR + h2*RARUD + h3*RARUD*DELESR + h4*RARUD*RARUD + h5*RARUD*RARUD*RARUD + h6*RBETA + h7*RBETA*DELESR + h8*RBETA*RARUD + h9*RBETA*RBETA + h10*RBETA*RBETA*RBETA;
+    return h0 + DELESR*(h1) + RARUD*(h2 + DELESR*(h3) + RARUD*(h4 + RARUD*(h5))) + RBETA*(h6 + DELESR*(h7) + RARUD*(h8) + RBETA*(h9 + RBETA*(h10)));
 }
 
 F15_FAMILY double CNDAD([[maybe_unused]] const double* E, double RAL, double DAILA) {
@@ -1242,7 +1242,7 @@ F15_FAMILY double CNDAD([[maybe_unused]] const double* E, double RAL, double DAI
     const double h0 = E[302] + x*(E[303] + x*(E[304] + x*(E[305] + x*(E[306] + x*(E[307] + x*(E[308]))))));
     const double h1 = E[309] + x*(E[310]);
     const double h2 = E[311];
-    return h0 + h1*DAILA + h2*DAILA*DAILA*DAILA;
+    return h0 + DAILA*(h1 + DAILA*(DAILA*(h2)));
 }
 
 F15_FAMILY double CNDAD_d([[maybe_unused]] const double* E, double RAL, double DAILA, double* d) {
@@ -1254,14 +1254,14 @@ F15_FAMILY double CNDAD_d([[maybe_unused]] const double* E, double RAL, double D
     const double h2 = E[311];
     d[0] = dh0 + dh1*DAILA;
     d[1] = h1 + h2*3.0*DAILA*DAILA;
-    return h0 + h1*DAILA + h2*DAILA*DAILA*DAILA;
+    return h0 + DAILA*(h1 + DAILA*(DAILA*(h2)));
 }
 
 F15_FAMILY double CNDAD_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL, double DAILA) {
     const double h0 = H[22];
     const double h1 = H[60];
     const double h2 = E[311];
-    return h0 + h1*DAILA + h2*DAILA*DAILA*DAILA;
+    return h0 + DAILA*(h1 + DAILA*(DAILA*(h2)));
 }
 
 F15_FAMILY double CNDAD_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double DAILA, double* d) {
@@ -1272,7 +1272,7 @@ F15_FAMILY double CNDAD_hd([[maybe_unused]] const double* E, const double* H, co
     const double h2 = E[311];
     d[0] = dh0 + dh1*DAILA;
     d[1] = h1 + h2*3.0*DAILA*DAILA;
-    return h0 + h1*DAILA + h2*DAILA*DAILA*DAILA;
+    return h0 + DAILA*(h1 + DAILA*(DAILA*(h2)));
 }
 
 F15_FAMILY double CMNP([[maybe_unused]] const double* E, double RAL) {
@@ -1488,7 +1488,7 @@ F15_FAMILY double CNDTD([[maybe_unused]] const double* E, double RAL, double DEL
     const double h0 = E[354] + x*(E[355] + x*(E[356] + x*(E[357] + x*(E[358] + x*(E[359] + x*(E[360]))))));
     const double h1 = E[361] + x*(E[362]);
     const double h2 = E[363];
-    return h0 + h1*DELESR + h2*DELESR*DELESR;
+    return h0 + DELESR*(h1 + DELESR*(h2));
 }
 
 F15_FAMILY double CNDTD_d([[maybe_unused]] const double* E, double RAL, double DELESR, double* d) {
@@ -1500,14 +1500,14 @@ F15_FAMILY double CNDTD_d([[maybe_unused]] const double* E, double RAL, double D
     const double h2 = E[363];
     d[0] = dh0 + dh1*DELESR;
     d[1] = h1 + h2*2.0*DELESR;
-    return h0 + h1*DELESR + h2*DELESR*DELESR;
+    return h0 + DELESR*(h1 + DELESR*(h2));
 }
 
 F15_FAMILY double CNDTD_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL, double DELESR) {
     const double h0 = H[23];
     const double h1 = H[61];
     const double h2 = E[363];
-    return h0 + h1*DELESR + h2*DELESR*DELESR;
+    return h0 + DELESR*(h1 + DELESR*(h2));
 }
 
 F15_FAMILY double CNDTD_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double DELESR, double* d) {
@@ -1518,7 +1518,7 @@ F15_FAMILY double CNDTD_hd([[maybe_unused]] const double* E, const double* H, co
     const double h2 = E[363];
     d[0] = dh0 + dh1*DELESR;
     d[1] = h1 + h2*2.0*DELESR;
-    return h0 + h1*DELESR + h2*DELESR*DELESR;
+    return h0 + DELESR*(h1 + DELESR*(h2));
 }
 
 F15_FAMILY double EPA02S([[maybe_unused]] const double* E, double BETA) {
