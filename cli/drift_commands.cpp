@@ -197,7 +197,17 @@ int run_bless(const std::string& repository, bool verbose, std::ostream& out, st
             }
             return more;
         };
-        const nlohmann::json fresh = golden::blessed_baselines(check, kernel, &seconds);
+        nlohmann::json fresh = golden::blessed_baselines(check, kernel, &seconds);
+        {
+            // The detection table with these tolerances (each coefficient family's literals times
+            // 1 + 1e-3 alone: what drift reports against what is sensitive, on the equilibria,
+            // curves and simulations), pinned for the report; ctest -L drift recomputes it.
+            const auto t1 = std::chrono::steady_clock::now();
+            golden::set_model_edit({}, "");
+            const auto unedited = golden::compute_baselines({"equilibrium", "two_parameter", "simulation"});
+            fresh["calibration"]["detection"] = golden::detection_table(fresh, unedited, 1e-3, golden::coefficient_families(), claims);
+            seconds.push_back({"detection table", std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count()});
+        }
         const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         try {
             const auto old = golden::load_baselines();

@@ -436,6 +436,26 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
                 for (const auto& d : comparison.fragile) h << "<li>" << esc(d.what) << (d.note.empty() ? "" : ": " + esc(d.note)) << "</li>\n";
                 h << "</ul></details>\n";
             }
+            // The calibration's detection table, as bless computed it.
+            if (pinned.contains("calibration") && pinned["calibration"].contains("detection")) {
+                const json& t = pinned["calibration"]["detection"];
+                h << "<details><summary>Detection table: each coefficient family's literals times 1 + " << num(t.at("relative_edit").get<double>())
+                  << " alone; per quantity kind, the pinned quantities drift reports / those sensitive to the edit beyond their "
+                     "tolerance (an independent difference of two runs). Written by <code>f15check bless</code>, recomputed by "
+                     "<code>ctest -L drift</code>.</summary><table><tr><th>family</th>";
+                for (const auto& k : t.at("kinds")) h << "<th>" << esc(k.get<std::string>()) << "</th>";
+                h << "</tr>\n";
+                for (const auto& row : t.at("families")) {
+                    h << "<tr><td>" << esc(row.at("family").get<std::string>()) << "</td>";
+                    for (const auto& k : t.at("kinds")) {
+                        const json& cell = row.at("kinds").value(k.get<std::string>(), json::object());
+                        const int sensitive = cell.value("sensitive", 0), reported = cell.value("reported", 0);
+                        h << "<td class=\"num " << (sensitive == reported ? "ok" : "bad") << "\">" << reported << " / " << sensitive << "</td>";
+                    }
+                    h << "</tr>\n";
+                }
+                h << "</table></details>\n";
+            }
             if (const std::string m = golden::trigonometry_mismatch(pinned); !m.empty()) h << "<p><b>Note:</b> " << esc(m) << ".</p>\n";
             if (!items.empty()) {
                 h << "<table><tr><th>quantity</th><th>baseline</th><th>now</th><th>tolerance</th><th>claims</th></tr>\n";

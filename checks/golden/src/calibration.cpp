@@ -162,6 +162,13 @@ json calibrate(json base, const std::vector<std::pair<std::string, json>>& noise
                     if (!(entry.contains("fragile") && entry["fragile"].contains(s.points)))
                         entry["fragile"][s.points] = "points may appear past " + past[group] + " (fragile)";
                 }
+                // The branches switched at a fragile branch point may appear or vanish with it, so
+                // the run's branch count is as fragile (seen: low_alpha_elevator's count changed
+                // when the polynomials' order of operations did, which no noise run at bless met).
+                if (pts[i].contains("fragile") && pts[i]["type"] == "BP" && entry.contains("branches") &&
+                    !(entry.contains("fragile") && entry["fragile"].contains("branches")))
+                    entry["fragile"]["branches"] = "the branches switched at the BP at " + fmt("%.10g", pts[i][s.where].get<double>()) +
+                                                   " (fragile) may appear or vanish with it";
             }
             for (std::size_t i = 0; i < pts.size(); ++i) {
                 json tol = json::object(), sp = json::object();
