@@ -9,6 +9,7 @@
 #include "f15/aircraft/run_output.hpp"
 #include "f15/golden/baselines.hpp"
 #include "f15/golden/thesis_runs.hpp"
+#include "../comparison.hpp"
 #include "thesis_cache.hpp"
 
 namespace f15::golden {
@@ -72,6 +73,10 @@ public:
     }
     nlohmann::json baseline(const std::string& name) const override { return equilibrium_baseline(thesis_run(name)); }
     void clear() const override { cache().clear(); }
+    std::string drift_label() const override { return "run"; }
+    void compare(comparison::Comparison& c, const std::string& run, const nlohmann::json& o, const nlohmann::json& n) const override {
+        comparison::compare_equilibria(c, run, o, n);
+    }
 };
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include "f15/aircraft/cycle_run.hpp"
 #include "f15/golden/baselines.hpp"
 #include "f15/golden/thesis_runs.hpp"
+#include "../comparison.hpp"
 #include "thesis_cache.hpp"
 
 namespace f15::golden {
@@ -81,6 +82,10 @@ public:
     }
     nlohmann::json baseline(const std::string& name) const override { return cycle_baseline(thesis_cycles(name)); }
     void clear() const override { cache().clear(); }
+    std::string drift_label() const override { return "cycle run"; }
+    void compare(comparison::Comparison& c, const std::string& run, const nlohmann::json& o, const nlohmann::json& n) const override {
+        comparison::compare_cycles(c, run, o, n);
+    }
 };
 
 }  // namespace

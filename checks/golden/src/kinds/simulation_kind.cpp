@@ -7,6 +7,7 @@
 #include "f15/aircraft/simulation.hpp"
 #include "f15/golden/baselines.hpp"
 #include "f15/golden/thesis_runs.hpp"
+#include "../comparison.hpp"
 #include "thesis_cache.hpp"
 
 namespace f15::golden {
@@ -64,6 +65,10 @@ public:
     }
     nlohmann::json baseline(const std::string& name) const override { return simulation_baseline(thesis_simulation(name)); }
     void clear() const override { cache().clear(); }
+    std::string drift_label() const override { return "simulation"; }
+    void compare(comparison::Comparison& c, const std::string& run, const nlohmann::json& o, const nlohmann::json& n) const override {
+        comparison::compare_simulation(c, run, o, n);
+    }
 };
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include "f15/aircraft/two_parameter_problem.hpp"
 #include "f15/golden/baselines.hpp"
 #include "f15/golden/thesis_runs.hpp"
+#include "../comparison.hpp"
 #include "thesis_cache.hpp"
 
 namespace f15::golden {
@@ -76,6 +77,10 @@ public:
     }
     nlohmann::json baseline(const std::string& name) const override { return curve_baseline(thesis_curve(name)); }
     void clear() const override { cache().clear(); }
+    std::string drift_label() const override { return "curve run"; }
+    void compare(comparison::Comparison& c, const std::string& run, const nlohmann::json& o, const nlohmann::json& n) const override {
+        comparison::compare_curves(c, run, o, n);
+    }
 };
 
 }  // namespace

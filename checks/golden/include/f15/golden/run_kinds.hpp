@@ -2,9 +2,10 @@
 // Every kind of run file, registered once (run_kinds.cpp): how a file of the kind is parsed,
 // computed, written and summarised (`f15check run` and `f15check simulate`), and, for the
 // thesis's own files, which runs it starts from, its cached result and what it pins in
-// golden/baselines.json. The subcommands, the thesis-run cache, bless and drift and the report
-// go through this table, so a new kind is a file of its own (checks/golden/src/kinds/), its
-// sub-schema in checks/f15/schema/run.schema.json and one line in run_kinds.cpp.
+// golden/baselines.json and how drift compares that. The subcommands, the thesis-run cache, bless
+// and drift and the report go through this table, so a new kind is a file of its own
+// (checks/golden/src/kinds/), its sub-schema in checks/f15/schema/run.schema.json and one line
+// in run_kinds.cpp.
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json_fwd.hpp>
@@ -12,6 +13,10 @@
 #include <vector>
 
 namespace f15::golden {
+
+namespace comparison {
+class Comparison;  // checks/golden/src/comparison.hpp
+}
 
 // One run file, parsed and checked, ready to compute (what a subcommand does with it).
 class PreparedRun {
@@ -57,6 +62,12 @@ public:
     virtual void write(const std::string& name, const std::filesystem::path& dir) const = 0;
     virtual nlohmann::json baseline(const std::string& name) const = 0;
     virtual void clear() const = 0;  // the cache
+
+    // Drift: how the kind's pinned entry of one run compares, old against new (what it names
+    // one of its runs, "cycle run", and the comparison: checks/golden/src/comparison.hpp).
+    virtual std::string drift_label() const = 0;
+    virtual void compare(comparison::Comparison& c, const std::string& run, const nlohmann::json& old_entry,
+                         const nlohmann::json& new_entry) const = 0;
 };
 
 // The kinds, in the order their runs are listed (equilibrium, periodic, two_parameter, simulation).
