@@ -55,11 +55,7 @@ private:
 
 class EquilibriumKind final : public RunKind {
 public:
-    std::string name() const override { return "equilibrium"; }
-    std::string subcommand() const override { return "run"; }
-    std::string folder() const override { return "checks/f15/runs"; }
-    std::string section() const override { return "equilibria"; }
-    std::string outputs() const override { return "runs"; }
+    EquilibriumKind() : RunKind({"equilibrium", "run", "checks/f15/runs", "equilibria", "runs", "run"}) {}
     std::unique_ptr<PreparedRun> prepare(const nlohmann::json& doc, const std::string& source,
                                          const std::filesystem::path&) const override {
         return std::make_unique<EquilibriumRun>(aircraft::parse_run(doc, source));
@@ -73,7 +69,6 @@ public:
     }
     nlohmann::json baseline(const std::string& name) const override { return equilibrium_baseline(thesis_run(name)); }
     void clear() const override { cache().clear(); }
-    std::string drift_label() const override { return "run"; }
     void compare(comparison::Comparison& c, const std::string& run, const nlohmann::json& o, const nlohmann::json& n) const override {
         comparison::compare_equilibria(c, run, o, n);
     }

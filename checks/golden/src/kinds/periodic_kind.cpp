@@ -58,11 +58,7 @@ private:
 
 class PeriodicKind final : public RunKind {
 public:
-    std::string name() const override { return "periodic"; }
-    std::string subcommand() const override { return "run"; }
-    std::string folder() const override { return "checks/f15/runs"; }
-    std::string section() const override { return "cycles"; }
-    std::string outputs() const override { return "cycles"; }
+    PeriodicKind() : RunKind({"periodic", "run", "checks/f15/runs", "cycles", "cycles", "cycle run"}) {}
     std::unique_ptr<PreparedRun> prepare(const nlohmann::json& doc, const std::string& source,
                                          const std::filesystem::path& dir) const override {
         return std::make_unique<PeriodicRun>(aircraft::parse_cycle_run(doc, source, dir));
@@ -82,7 +78,6 @@ public:
     }
     nlohmann::json baseline(const std::string& name) const override { return cycle_baseline(thesis_cycles(name)); }
     void clear() const override { cache().clear(); }
-    std::string drift_label() const override { return "cycle run"; }
     void compare(comparison::Comparison& c, const std::string& run, const nlohmann::json& o, const nlohmann::json& n) const override {
         comparison::compare_cycles(c, run, o, n);
     }

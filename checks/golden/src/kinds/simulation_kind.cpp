@@ -49,11 +49,7 @@ private:
 
 class SimulationKind final : public RunKind {
 public:
-    std::string name() const override { return "simulation"; }
-    std::string subcommand() const override { return "simulate"; }
-    std::string folder() const override { return "checks/f15/simulations"; }
-    std::string section() const override { return "simulations"; }
-    std::string outputs() const override { return "simulations"; }
+    SimulationKind() : RunKind({"simulation", "simulate", "checks/f15/simulations", "simulations", "simulations", "simulation"}) {}
     std::unique_ptr<PreparedRun> prepare(const nlohmann::json& doc, const std::string& source,
                                          const std::filesystem::path&) const override {
         return std::make_unique<SimulationRun>(aircraft::parse_simulation(doc, source));
@@ -65,7 +61,6 @@ public:
     }
     nlohmann::json baseline(const std::string& name) const override { return simulation_baseline(thesis_simulation(name)); }
     void clear() const override { cache().clear(); }
-    std::string drift_label() const override { return "simulation"; }
     void compare(comparison::Comparison& c, const std::string& run, const nlohmann::json& o, const nlohmann::json& n) const override {
         comparison::compare_simulation(c, run, o, n);
     }

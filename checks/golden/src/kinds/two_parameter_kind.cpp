@@ -57,11 +57,7 @@ private:
 
 class TwoParameterKind final : public RunKind {
 public:
-    std::string name() const override { return "two_parameter"; }
-    std::string subcommand() const override { return "run"; }
-    std::string folder() const override { return "checks/f15/runs"; }
-    std::string section() const override { return "curves"; }
-    std::string outputs() const override { return "curves"; }
+    TwoParameterKind() : RunKind({"two_parameter", "run", "checks/f15/runs", "curves", "curves", "curve run"}) {}
     std::unique_ptr<PreparedRun> prepare(const nlohmann::json& doc, const std::string& source,
                                          const std::filesystem::path&) const override {
         return std::make_unique<CurveRun>(aircraft::parse_curve_run(doc, source));
@@ -77,7 +73,6 @@ public:
     }
     nlohmann::json baseline(const std::string& name) const override { return curve_baseline(thesis_curve(name)); }
     void clear() const override { cache().clear(); }
-    std::string drift_label() const override { return "curve run"; }
     void compare(comparison::Comparison& c, const std::string& run, const nlohmann::json& o, const nlohmann::json& n) const override {
         comparison::compare_curves(c, run, o, n);
     }

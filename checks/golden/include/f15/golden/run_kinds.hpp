@@ -10,6 +10,7 @@
 #include <memory>
 #include <nlohmann/json_fwd.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace f15::golden {
@@ -41,12 +42,22 @@ struct RunRef {
 
 class RunKind {
 public:
+    struct Names {
+        std::string name;         // the run file's "kind"
+        std::string subcommand;   // the f15check subcommand that executes it
+        std::string folder;       // where the thesis's files of the kind are, under the repository root
+        std::string section;      // its section of golden/baselines.json
+        std::string outputs;      // the report's folder of its outputs ("runs", "cycles", ...)
+        std::string drift_label;  // what drift calls one of its runs ("cycle run")
+    };
+    explicit RunKind(Names names) : names_(std::move(names)) {}
     virtual ~RunKind() = default;
-    virtual std::string name() const = 0;        // the run file's "kind"
-    virtual std::string subcommand() const = 0;  // the f15check subcommand that executes it
-    virtual std::string folder() const = 0;      // where the thesis's files of the kind are, under the repository root
-    virtual std::string section() const = 0;     // its section of golden/baselines.json
-    virtual std::string outputs() const = 0;     // the report's folder of its outputs ("runs", "cycles", ...)
+    const std::string& name() const { return names_.name; }
+    const std::string& subcommand() const { return names_.subcommand; }
+    const std::string& folder() const { return names_.folder; }
+    const std::string& section() const { return names_.section; }
+    const std::string& outputs() const { return names_.outputs; }
+    const std::string& drift_label() const { return names_.drift_label; }
 
     // A file of the kind; `dir` is where the files it starts from are. RunFileError naming the
     // file and field when it is malformed.
@@ -63,11 +74,13 @@ public:
     virtual nlohmann::json baseline(const std::string& name) const = 0;
     virtual void clear() const = 0;  // the cache
 
-    // Drift: how the kind's pinned entry of one run compares, old against new (what it names
-    // one of its runs, "cycle run", and the comparison: checks/golden/src/comparison.hpp).
-    virtual std::string drift_label() const = 0;
+    // Drift: how the kind's pinned entry of one run compares, old against new (with
+    // checks/golden/src/comparison.hpp).
     virtual void compare(comparison::Comparison& c, const std::string& run, const nlohmann::json& old_entry,
                          const nlohmann::json& new_entry) const = 0;
+
+private:
+    Names names_;
 };
 
 // The kinds, in the order their runs are listed (equilibrium, periodic, two_parameter, simulation).
