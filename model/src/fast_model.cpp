@@ -154,7 +154,7 @@ Trig trig(const double* U, const double* PAR) {
 // trig for the AVX2 path: the state angles converted in one division, the vector angles in
 // another, and their sines and cosines by sin_cos4_avx (the same kernels on the same doubles:
 // trig's bits; the vector angles' call skipped where both are zero, as trig does).
-__attribute__((target("avx2"))) F15_INLINE Trig trig_avx2(const double* U, const double* PAR) {
+F15_INLINE __attribute__((target("avx2"))) Trig trig_avx2(const double* U, const double* PAR) {
     Trig t;
     alignas(32) double s[4], c[4];
     const __m256d deg = _mm256_setr_pd(U[kAlphaDeg], U[kBetaDeg], U[kThetaDeg], U[kPhiDeg]);
