@@ -20,6 +20,12 @@ ThesisCache<aircraft::RunResult>& cache() {
     return c;
 }
 
+// The kind's outputs of one run into dir (a staging folder), with AUTO-07p's files if asked.
+void write_outputs(const aircraft::RunResult& r, const std::string& name, const std::filesystem::path& dir, bool auto_files) {
+    aircraft::write_run_outputs(r, dir);
+    if (auto_files) aircraft::write_auto_files(aircraft::auto_files(r), name, dir);
+}
+
 class EquilibriumRun final : public PreparedRun {
 public:
     explicit EquilibriumRun(aircraft::RunSpec spec) : spec_(std::move(spec)) {}
@@ -28,10 +34,7 @@ public:
                number(spec_.range_max) + "], variant " + spec_.variant.name + ")";
     }
     void compute() override { result_ = aircraft::run_equilibrium(spec_); }
-    void write(const std::filesystem::path& dir, bool auto_files) const override {
-        aircraft::write_run_outputs(result_, dir);
-        if (auto_files) aircraft::write_auto_files(aircraft::auto_files(result_), spec_.name, dir);
-    }
+    void write(const std::filesystem::path& dir, bool auto_files) const override { write_outputs(result_, spec_.name, dir, auto_files); }
     std::string summary() const override {
         int specials = 0;
         for (const auto& b : result_.branches) specials += static_cast<int>(b.branch.special.size());
@@ -62,11 +65,7 @@ public:
     }
     std::vector<RunRef> starts_from(const std::string&) const override { return {}; }
     void compute(const std::string& name) const override { thesis_run(name); }
-    void write(const std::string& name, const std::filesystem::path& dir) const override {
-        const auto& r = thesis_run(name);
-        aircraft::write_run_outputs(r, dir);
-        aircraft::write_auto_files(aircraft::auto_files(r), name, dir);
-    }
+    void write(const std::string& name, const std::filesystem::path& dir) const override { write_outputs(thesis_run(name), name, dir, true); }
     nlohmann::json baseline(const std::string& name) const override { return equilibrium_baseline(thesis_run(name)); }
     void clear() const override { cache().clear(); }
     void compare(comparison::Comparison& c, const std::string& run, const nlohmann::json& o, const nlohmann::json& n) const override {

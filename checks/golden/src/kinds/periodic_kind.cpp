@@ -21,6 +21,12 @@ ThesisCache<aircraft::CycleRunResult>& cache() {
     return c;
 }
 
+// The kind's outputs of one run into dir (a staging folder), with AUTO-07p's files if asked.
+void write_outputs(const aircraft::CycleRunResult& r, const std::string& name, const std::filesystem::path& dir, bool auto_files) {
+    aircraft::write_cycle_outputs(r, dir);
+    if (auto_files) aircraft::write_auto_files(aircraft::auto_files(r), name, dir);
+}
+
 class PeriodicRun final : public PreparedRun {
 public:
     explicit PeriodicRun(aircraft::CycleRunSpec spec) : spec_(std::move(spec)) {}
@@ -33,10 +39,7 @@ public:
                std::to_string(spec_.settings.ncol) + ")";
     }
     void compute() override { result_ = aircraft::run_cycles(spec_); }
-    void write(const std::filesystem::path& dir, bool auto_files) const override {
-        aircraft::write_cycle_outputs(result_, dir);
-        if (auto_files) aircraft::write_auto_files(aircraft::auto_files(result_), spec_.name, dir);
-    }
+    void write(const std::filesystem::path& dir, bool auto_files) const override { write_outputs(result_, spec_.name, dir, auto_files); }
     std::string summary() const override {
         const bool hopf = !spec_.parent && !spec_.simulation;
         const std::string from = hopf ? "the Hopf point" : spec_.simulation ? "the limit cycle" : "the " + spec_.start.type_name + " point";
@@ -71,11 +74,7 @@ public:
         return refs;
     }
     void compute(const std::string& name) const override { thesis_cycles(name); }
-    void write(const std::string& name, const std::filesystem::path& dir) const override {
-        const auto& r = thesis_cycles(name);
-        aircraft::write_cycle_outputs(r, dir);
-        aircraft::write_auto_files(aircraft::auto_files(r), name, dir);
-    }
+    void write(const std::string& name, const std::filesystem::path& dir) const override { write_outputs(thesis_cycles(name), name, dir, true); }
     nlohmann::json baseline(const std::string& name) const override { return cycle_baseline(thesis_cycles(name)); }
     void clear() const override { cache().clear(); }
     void compare(comparison::Comparison& c, const std::string& run, const nlohmann::json& o, const nlohmann::json& n) const override {

@@ -21,6 +21,12 @@ ThesisCache<aircraft::CurveRunResult>& cache() {
     return c;
 }
 
+// The kind's outputs of one run into dir (a staging folder), with AUTO-07p's files if asked.
+void write_outputs(const aircraft::CurveRunResult& r, const std::string& name, const std::filesystem::path& dir, bool auto_files) {
+    aircraft::write_curve_outputs(r, dir);
+    if (auto_files) aircraft::write_auto_files(aircraft::auto_files(r), name, dir);
+}
+
 class CurveRun final : public PreparedRun {
 public:
     explicit CurveRun(aircraft::CurveRunSpec spec) : spec_(std::move(spec)) {}
@@ -30,10 +36,7 @@ public:
                number(spec_.second_max) + "])";
     }
     void compute() override { result_ = aircraft::run_curve(spec_); }
-    void write(const std::filesystem::path& dir, bool auto_files) const override {
-        aircraft::write_curve_outputs(result_, dir);
-        if (auto_files) aircraft::write_auto_files(aircraft::auto_files(result_), spec_.name, dir);
-    }
+    void write(const std::filesystem::path& dir, bool auto_files) const override { write_outputs(result_, spec_.name, dir, auto_files); }
     std::string summary() const override {
         int specials = 0;
         for (const auto& c : result_.curves) specials += static_cast<int>(c.curve.special.size());
@@ -66,11 +69,7 @@ public:
         return {{"equilibrium", aircraft::read_curve_run_file(thesis_file(*this, name)).start_run}};
     }
     void compute(const std::string& name) const override { thesis_curve(name); }
-    void write(const std::string& name, const std::filesystem::path& dir) const override {
-        const auto& r = thesis_curve(name);
-        aircraft::write_curve_outputs(r, dir);
-        aircraft::write_auto_files(aircraft::auto_files(r), name, dir);
-    }
+    void write(const std::string& name, const std::filesystem::path& dir) const override { write_outputs(thesis_curve(name), name, dir, true); }
     nlohmann::json baseline(const std::string& name) const override { return curve_baseline(thesis_curve(name)); }
     void clear() const override { cache().clear(); }
     void compare(comparison::Comparison& c, const std::string& run, const nlohmann::json& o, const nlohmann::json& n) const override {
