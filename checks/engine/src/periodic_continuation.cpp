@@ -122,6 +122,7 @@ public:
         return integral_inner(profile_of(a), profile_of(b), cs_) + a[iT()] * b[iT()] + a[iL()] * b[iL()];
     }
     double parameter_distance(const Point& a, const Point& b) const { return std::abs(b.x[iL()] - a.x[iL()]); }
+    double parameter_rate(const Point& a) const { return a.t[iL()]; }
     std::optional<std::string> outside_domain(const Point& q) const {
         for (int k = 0; k < nodes_; ++k)
             if (auto w = p_.outside_domain(q.x.segment(k * n_, n_), q.x[iL()])) return w;
@@ -422,6 +423,23 @@ private:
         return sp;
     }
 
+    // Complex conjugate pairs of nontrivial multipliers outside the unit circle. Near a fold the
+    // trivial multiplier and the one passing +1 meet and leave the real axis as a pair; the
+    // trivial one's partner is no pair of its own.
+    static int complex_pairs_outside(const CyclePoint& e) {
+        const auto& mu = e.stab.multipliers;
+        const bool trivial_complex = e.stab.trivial >= 0 && mu[e.stab.trivial].imag() != 0.0;
+        const int partner_outside = trivial_complex && std::abs(mu[e.stab.trivial]) > 1.0 ? 1 : 0;
+        return (e.stab.complex_outside - partner_outside) / 2;
+    }
+    // A torus bifurcation may lie between A and B: the pairs outside the unit circle differ and so
+    // does the number of multipliers outside it. Where only the pairs differ, two real
+    // multipliers outside the circle met and left the real axis (or the reverse): no multiplier
+    // crossed the circle there.
+    static bool torus_possible(const CyclePoint& A, const CyclePoint& B) {
+        return complex_pairs_outside(A) != complex_pairs_outside(B) && A.stab.unstable != B.stab.unstable;
+    }
+
     static int real_nontrivial(const CyclePoint& e) {
         int count = 0;
         for (int i = 0; i < static_cast<int>(e.stab.multipliers.size()); ++i)
@@ -505,7 +523,7 @@ private:
         // When a complex pair turns real (or back) inside a step that also has a PD or TR, the
         // test functions are not continuous across it: split the step until the two are apart.
         const bool pd = (A.stab.real_below_minus_one % 2) != (B.stab.real_below_minus_one % 2);
-        const bool tr = A.stab.complex_outside != B.stab.complex_outside;
+        const bool tr = torus_possible(A, B);
         if ((pd || tr) && real_nontrivial(A) != real_nontrivial(B) && depth < 10) {
             if (const auto M = d.point_at(A, 0.5 * h)) {
                 scan_step(d, A, *M, 0.5 * h, depth + 1);

@@ -14,6 +14,7 @@
 //       it orthogonal to base.t, with its tangent oriented along base.t; empty on failure
 //   double inner(const Vector& a, const Vector& b) const;     // the arclength's inner product
 //   double parameter_distance(const Point& a, const Point& b) const;  // for the locate tolerance
+//   double parameter_rate(const Point& p) const;  // d lambda / ds at p, NaN where not known
 //   std::optional<std::string> outside_domain(const Point& p) const;  // why p is outside
 //   std::optional<Bound> crossed_bound(const Point& p) const;         // a parameter bound passed
 //   bool tangent_may_jump(const Point& a, const Point& b, double ds) const;  // exempt from the tangent rule
@@ -56,6 +57,7 @@ template <class Point>
 struct DriverDefaults {
     bool tangent_may_jump(const Point&, const Point&, double) const { return false; }
     std::optional<std::string> stop_after(const Point&, const Point&, double) const { return {}; }
+    double parameter_rate(const Point&) const { return std::numeric_limits<double>::quiet_NaN(); }
     void stepped(int) {}
     void after_step(Point&) {}
     static constexpr const char* kPointNoun = "points";
@@ -140,40 +142,64 @@ public:
     // The zero of psi along the step base -> end (length h), where psi changes sign: regula
     // falsi with the Illinois modification, to the settings' location tolerance. Returns the end
     // of the last bracket with the smaller |psi| (or a point where psi is exactly 0).
+    // With the settings' locate_secant (for a smooth psi) the next point is the secant's zero
+    // through the two newest points where that lies inside the bracket (superlinear, where
+    // regula falsi's stuck end makes it linear), and the newest point is returned as soon as
+    // that secant puts the zero within the tolerances of it (zero_next_to): the secant's slope
+    // is right to first order, and the zero's distance from a point where |psi| is that small
+    // is known better than a bracket would know it.
     template <class Psi>
     Point locate(const Point& base, const Point& end, double h, const Psi& psi) const {
         double a = 0.0, b = h, fa = psi(base), fb = psi(end);
         Point ea = base, eb = end;
         int side = 0;  // which end moved last: the other end's psi is halved when the same end moves twice
+        // The newest point is the end last moved (b at first); the one before it, with its own psi.
+        bool newest_is_b = true;
+        Point previous = base;
+        double s_new = h, f_new = fb, s_previous = 0.0, f_previous = fa;
+        // Secant mode's safeguard (psi may still have a kink, as where a Gauss point crosses a
+        // breakpoint of the model): a bisection after two points in a row that did not halve
+        // the smallest |psi| met so far.
+        double smallest = std::min(std::abs(fa), std::abs(fb));
+        int slow = 0;
         for (int it = 0; it < s_.locate_max_iterations && !narrow(ea, eb, a, b); ++it) {
             double c = (fa * b - fb * a) / (fa - fb);
-            const bool bisect_now = s_.locate_bisect_every > 0 && it % s_.locate_bisect_every == s_.locate_bisect_every - 1;
+            if (s_.locate_secant && f_new != f_previous) {
+                const double secant = s_new - f_new * (s_new - s_previous) / (f_new - f_previous);
+                if (secant > a && secant < b) c = secant;
+            }
+            const bool bisect_now = (s_.locate_bisect_every > 0 && it % s_.locate_bisect_every == s_.locate_bisect_every - 1) ||
+                                    (s_.locate_secant && slow >= 2);
+            if (bisect_now) slow = 0;
             if (!(c > a && c < b) || bisect_now) c = 0.5 * (a + b);  // also catches a NaN or infinite c
             auto ec = point_at(base, c);
+            bool illinois = true;
             if (!ec) {
                 if (!s_.locate_bisect_on_failure) break;
                 c = 0.5 * (a + b);
-                const auto em = point_at(base, c);
-                if (!em) break;
-                const double fm = psi(*em);
-                if ((fm < 0) == (fa < 0)) {
-                    a = c, fa = fm, ea = *em;
-                } else {
-                    b = c, fb = fm, eb = *em;
-                }
-                continue;
+                ec = point_at(base, c);
+                if (!ec) break;
+                illinois = false;
             }
             const double fc = psi(*ec);
             if (fc == 0.0) return *ec;
-            if ((fc < 0) == (fa < 0)) {
+            slow = std::abs(fc) > 0.5 * smallest ? slow + 1 : 0;
+            smallest = std::min(smallest, std::abs(fc));
+            previous = newest_is_b ? eb : ea;
+            s_previous = s_new, f_previous = f_new;
+            s_new = c, f_new = fc;
+            newest_is_b = (fc < 0) != (fa < 0);
+            if (!newest_is_b) {
                 a = c, fa = fc, ea = std::move(*ec);
-                if (side == -1) fb /= 2;
-                side = -1;
+                if (illinois && side == -1) fb /= 2;
+                if (illinois) side = -1;
             } else {
                 b = c, fb = fc, eb = std::move(*ec);
-                if (side == +1) fa /= 2;
-                side = +1;
+                if (illinois && side == +1) fa /= 2;
+                if (illinois) side = +1;
             }
+            const Point& newest = newest_is_b ? eb : ea;
+            if (s_.locate_secant && zero_next_to(newest, previous, s_new, s_previous, f_new, f_previous)) return newest;
         }
         return std::abs(fa) < std::abs(fb) ? ea : eb;
     }
@@ -216,6 +242,30 @@ private:
             return false;
         if (std::isfinite(s_.locate_step_factor) && !(std::abs(b - a) <= s_.locate_step_factor * s_.locate_tolerance))
             return false;
+        return true;
+    }
+
+    // The secant through the newest point and the one before it (at arclengths s_new, s_other,
+    // with their psi) puts the zero within the tolerances of the newest: its distance along the
+    // step, and the parameter's and the state's distances.
+    bool zero_next_to(const Point& e_new, const Point& e_other, double s_new, double s_other, double psi_new,
+                      double psi_other) const {
+        if (!(psi_new != psi_other)) return false;
+        const double fraction = std::abs(psi_new / (psi_new - psi_other));  // of the bracket, from e_new
+        if (!(fraction <= 0.5)) return false;
+        const double step = fraction * std::abs(s_other - s_new);
+        // The parameter's distance: to second order from its rates along the curve where the
+        // problem gives them (at a fold the first-order term vanishes), else scaled from the
+        // bracket's.
+        const double rate = p_.parameter_rate(e_new), rate_other = p_.parameter_rate(e_other);
+        const double parameter = std::isfinite(rate) && std::isfinite(rate_other)
+                                     ? std::abs(rate) * step + 0.5 * std::abs((rate_other - rate) / (s_other - s_new)) * step * step
+                                     : fraction * p_.parameter_distance(e_new, e_other);
+        if (!(parameter <= s_.locate_tolerance)) return false;
+        if (std::isfinite(s_.locate_state_factor) &&
+            !(fraction * (e_other.x - e_new.x).template lpNorm<Eigen::Infinity>() <= s_.locate_state_factor * s_.locate_tolerance))
+            return false;
+        if (std::isfinite(s_.locate_step_factor) && !(step <= s_.locate_step_factor * s_.locate_tolerance)) return false;
         return true;
     }
 

@@ -33,6 +33,7 @@ struct CycleSettings : ContinuationSettings {
         locate_state_factor = std::numeric_limits<double>::infinity();
         locate_step_factor = 1e2;    // and to 1e-5 in arclength
         locate_max_iterations = 60;
+        locate_secant = true;        // the test functions of cycles are smooth in the arclength
         locate_bisect_on_failure = false;
         // The last orbit inside the domain to 1e-7 of the step (its parameter well inside the
         // drift check's 1e-5; 1e-10 cost 40 bisections, a dozen more than this).

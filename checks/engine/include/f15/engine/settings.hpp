@@ -38,6 +38,9 @@ struct ContinuationSettings {
     double locate_tolerance = 1e-10;
     double locate_state_factor = 1e3;
     double locate_step_factor = std::numeric_limits<double>::infinity();
+    // For smooth test functions: secant steps through the two newest points, and the newest
+    // point returned once their secant puts the zero within those tolerances of it (driver.hpp).
+    bool locate_secant = false;
     int locate_max_iterations = 80;
     int locate_bisect_every = 0;           // a plain bisection every n-th iteration (0: never)
     bool locate_bisect_on_failure = true;  // where the corrector fails, try the midpoint once
