@@ -11,6 +11,7 @@ The outputs are committed; the test `generated_sources_up_to_date` reruns this s
 they differ. Usage: tools/gen_families.py [--check] (from the repository root).
 """
 import json
+import math
 import re
 import sys
 from decimal import Decimal
@@ -221,18 +222,27 @@ class ExpansionTable:
 class LaneTable:
     """The alpha polynomials evaluated as a batch (alpha_polynomials.hpp): every group that is a
     polynomial of degree >= 1 in RAL, in every piece. Lanes are numbered after all families are
-    read, by descending degree, so that blocks of four lanes have similar degrees."""
+    read, by descending degree, so that blocks of four lanes have similar degrees. The pieces of
+    the families the alpha interval selects (one polynomial in RAL a piece, constants included)
+    are listed apart: the batch computes only the piece of RAL's interval (interval_table)."""
 
     def __init__(self):
         self.rows = []  # (base, degree, center_text)
+        self.pieces = []
 
-    def add(self, base, degree, center_text):
+    def add(self, base, degree, center_text, piece=False):
+        if piece:
+            self.pieces.append((base, degree, center_text))
+            return f"@PIECE{len(self.pieces) - 1}@"
         self.rows.append((base, degree, center_text))
         return f"@LANE{len(self.rows) - 1}@"
 
     def numbering(self):
         order = sorted(range(len(self.rows)), key=lambda i: (-self.rows[i][1], i))
         return {old: new for new, old in enumerate(order)}, [self.rows[i] for i in order]
+
+
+BLOCK_WIDTH = 8  # lanes per block of the alpha batch (AlphaPolynomials::kWidth)
 
 
 def piece_center(piece, prim):
@@ -246,10 +256,12 @@ def piece_center(piece, prim):
     return round(0.5 * (lo + hi), 6)
 
 
-def fast_piece(fam_name, pi, piece, variables, slots, expansions, lanes):
+def fast_piece(fam_name, pi, piece, variables, slots, expansions, lanes, interval_selected=False):
     """Returns (value_code_lines, deriv_code_lines, batched_value_code_lines,
-    batched_deriv_code_lines) for one piece: v; v and d[]; and the same two with the polynomials
-    in RAL of degree >= 1 read from the alpha polynomials' batches H (values) and DH (slopes).
+    batched_deriv_code_lines, piece_lanes) for one piece: v; v and d[]; and the same two with the
+    polynomials in RAL of degree >= 1 read from the alpha polynomials' batches H (values) and DH
+    (slopes); the lanes of the piece's groups. In a family whose piece the alpha interval selects
+    (interval_selected: one polynomial in RAL a piece) a constant piece is a lane too (of degree 0).
 
     Every group (a polynomial in the primary variable times a monomial in the others) is
     evaluated from coefficients re-expanded about the middle m of the piece: the printed
@@ -275,6 +287,7 @@ def fast_piece(fam_name, pi, piece, variables, slots, expansions, lanes):
     lines = [f"[[maybe_unused]] const double x = {prim} - ({center!r});"]
     val_lines, der_lines, batch_lines, batch_der_lines = list(lines), list(lines), [], []
     dterms_prim, dterms_sec = [], [[] for _ in secs]
+    piece_lanes = []
     for gi, (key, degs) in enumerate(sorted(groups.items())):
         n = max(degs)
         terms = [(sl, deg) for deg, sls in sorted(degs.items()) for sl in sls]
@@ -286,8 +299,9 @@ def fast_piece(fam_name, pi, piece, variables, slots, expansions, lanes):
         mono = sec_monomial(secs, key)
         val_lines.append(f"const double h{gi} = {h};")
         der_lines.append(f"const double h{gi} = {h};")
-        batched = prim == "RAL" and n >= 1
-        lane = lanes.add(base, n, repr(center)) if batched else None
+        batched = prim == "RAL" and (n >= 1 or interval_selected)
+        lane = lanes.add(base, n, repr(center), piece=interval_selected) if batched else None
+        piece_lanes.append(lane)
         batch_lines.append(f"const double h{gi} = H[{lane}];" if batched else f"const double h{gi} = {h};")
         batch_der_lines.append(f"const double h{gi} = H[{lane}];" if batched else f"const double h{gi} = {h};")
         if n >= 1:
@@ -313,7 +327,7 @@ def fast_piece(fam_name, pi, piece, variables, slots, expansions, lanes):
             bl.insert(0, lines[0])
     batch_lines.append(value_return)
     batch_der_lines += partials + [value_return]
-    return val_lines, der_lines, batch_lines, batch_der_lines
+    return val_lines, der_lines, batch_lines, batch_der_lines, piece_lanes
 
 
 def secondary_horner(terms, variables):
@@ -376,19 +390,62 @@ def fast_condition(var, tests):
     return " && ".join(f"({p})" for p in parts)
 
 
+def piece_starts(fam_name, pieces):
+    """Where each piece after the first starts, as the least double t with RAL >= t in it (the
+    generated lower test RAL >= b, or RAL > b, i.e. RAL >= the double after b)."""
+    starts = []
+    for pi in range(1, len(pieces)):
+        piece_tests(fam_name, pieces, pi)  # the pieces are contiguous and ascending
+        _, tests = interval_tests(pieces[pi]["interval"])
+        (op, lit), = [exact_compare_op(*t) for t in tests if t[0] in (">", ">=")]
+        starts.append(float(lit) if op == ">=" else math.nextafter(float(lit), math.inf))
+    return starts
+
+
+def interval_table(families):
+    """One interval search for all the families piecewise in RAL alone: the starts of every
+    family's pieces, sorted, after -inf; interval k = the number of starts s with RAL >= s, which
+    is 0 for NaN alone. Row k of the table: the piece (kAlphaPieces) each family takes on interval
+    k. Row 0 (NaN) takes the first pieces: at NaN every lane is NaN (the batch runs each at a
+    degree >= 2, so its slope too), as the families' own tests give (they all fail: NaN)."""
+    starts = [-math.inf] + sorted({t for _, _, st in families for t in st})
+    rows = [[piece_index(labels[0]) for _, labels, _ in families]]
+    for lo in starts:
+        rows.append([piece_index(labels[sum(1 for t in st if t <= lo)]) for _, labels, st in families])
+    return starts, rows
+
+
+def piece_index(label):
+    """The index in kAlphaPieces of a piece's lane label (LaneTable.add)."""
+    return int(re.fullmatch(r"@PIECE(\d+)@", label).group(1))
+
+
+def cpp_double(x):
+    if math.isinf(x):
+        return "-std::numeric_limits<double>::infinity()" if x < 0 else "std::numeric_limits<double>::infinity()"
+    if math.isnan(x):
+        return "std::numeric_limits<double>::quiet_NaN()"
+    return repr(x)
+
+
 def gen_fast(fams, spec):
     slots = SlotTable()
     expansions = ExpansionTable()
     lanes = LaneTable()
     defs = []
+    interval_families = []  # (name, the lane label of each piece, where each piece after the first starts)
     for name, fam in fams.items():
         variables = monomial_vars(fam)
         args = ", ".join(f"double {v}" for v in variables)
         vbody, dbody, hbody, hdbody = [], [], [], []
         pieces = fam["pieces"]
         single = len(pieces) == 1 and pieces[0]["interval"].get("lower") is None and pieces[0]["interval"].get("upper") is None
+        # One polynomial in RAL a piece: the alpha interval selects its piece (interval_table).
+        selected = not single and variables == ["RAL"]
+        piece_lanes = []
         for pi, p in enumerate(pieces):
-            vl, dl, hl, hdl = fast_piece(name, pi, p, variables, slots, expansions, lanes)
+            vl, dl, hl, hdl, pl = fast_piece(name, pi, p, variables, slots, expansions, lanes, selected)
+            piece_lanes += pl
             if single:
                 vbody += vl
                 dbody += dl
@@ -416,7 +473,18 @@ def gen_fast(fams, spec):
         defs += ["    " + l for l in vbody] + ["}\n"]
         defs.append(f"F15_FAMILY double {name}_d([[maybe_unused]] const double* E, {args}, double* d) {{")
         defs += ["    " + l for l in dbody] + ["}\n"]
-        if any("@LANE" in l for l in hbody):
+        if selected:
+            if len(piece_lanes) != len(pieces):
+                raise SystemExit(f"{name}: a piece of an interval-selected family is not one polynomial")
+            interval_families.append((name, piece_lanes, piece_starts(name, pieces)))
+            hargs = "[[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL"
+            defs.append(f"// {name}'s piece at RAL: the batch computes the piece of RAL's alpha interval alone.")
+            defs.append(f"F15_FAMILY double {name}_h({hargs}) {{ return H[@SLOT{name}@]; }}\n")
+            defs.append(f"F15_FAMILY double {name}_hd({hargs.replace('const double* H', 'const double* H, const double* DH')}, double* d) {{")
+            defs.append(f"    d[0] = DH[@SLOT{name}@];")
+            defs.append(f"    return H[@SLOT{name}@];")
+            defs.append("}\n")
+        elif any("@LANE" in l for l in hbody):
             hargs = ", ".join(f"[[maybe_unused]] double {v}" if v == variables[0] else f"double {v}" for v in variables)
             defs.append(f"F15_FAMILY double {name}_h([[maybe_unused]] const double* E, const double* H, {hargs}) {{")
             defs += ["    " + l for l in hbody] + ["}\n"]
@@ -424,6 +492,12 @@ def gen_fast(fams, spec):
             defs += ["    " + l for l in hdbody] + ["}\n"]
     lane_number, lane_rows = lanes.numbering()
     defs = [re.sub(r"@LANE(\d+)@", lambda m: str(lane_number[int(m.group(1))]), l) for l in defs]
+    # The selected pieces follow the lanes in H, from the next block on, one family a lane.
+    interval_families.sort(key=lambda f: -max(lanes.pieces[piece_index(l)][1] for l in f[1]))
+    first_piece_value = -(-len(lane_rows) // BLOCK_WIDTH) * BLOCK_WIDTH
+    slot = {name: first_piece_value + f for f, (name, _, _) in enumerate(interval_families)}
+    defs = [re.sub(r"@SLOT(\w+)@", lambda m: str(slot[m.group(1)]), l) for l in defs]
+    interval_starts, interval_rows = interval_table(interval_families)
 
     # Numeric rejected candidates of the ambiguity table that replace exactly one tagged literal.
     tagged = {}
@@ -453,7 +527,7 @@ def gen_fast(fams, spec):
             iv = piece["interval"]
             if iv.get("lower") is not None:
                 breakpoints.append((name, iv["variable"], literal_text_of(iv["lower"], iv, "lower")))
-    slots_hpp = [HEADER, "#pragma once\n", "#include <array>", "#include <cstddef>\n",
+    slots_hpp = [HEADER, "#pragma once\n", "#include <array>", "#include <cstddef>", "#include <cstdint>", "#include <limits>\n",
            "namespace f15::model::generated {\n",
            f"inline constexpr std::size_t kSlotCount = {len(slots.rows)};\n",
            "// One row per printed literal of the polynomial families: where it stands in the spec.",
@@ -476,6 +550,29 @@ def gen_fast(fams, spec):
            f"inline constexpr std::size_t kAlphaLaneCount = {len(lane_rows)};",
            f"inline constexpr std::array<AlphaLane, kAlphaLaneCount> kAlphaLanes = {{{{",
            *[f"    AlphaLane{{{b}, {n}, {c}}}," for b, n, c in lane_rows],
+           "}};\n",
+           "// The pieces of the families piecewise in RAL alone, as lanes: the batch computes the piece",
+           "// of RAL's alpha interval alone, family f's into H[kAlphaPieceValues + f].",
+           f"inline constexpr std::size_t kAlphaPieceCount = {len(lanes.pieces)};",
+           "inline constexpr std::array<AlphaLane, kAlphaPieceCount> kAlphaPieces = {{",
+           *[f"    AlphaLane{{{b}, {n}, {c}}}," for b, n, c in lanes.pieces],
+           "}};",
+           f"inline constexpr std::size_t kAlphaPieceValues = {first_piece_value};  // the first block after the lanes'",
+           f"inline constexpr std::size_t kAlphaIntervalFamilyCount = {len(interval_families)};",
+           f"inline constexpr std::array<const char*, kAlphaIntervalFamilyCount> kAlphaIntervalFamilies = {{{{",
+           "    " + ", ".join(f'"{n}"' for n, _, _ in interval_families) + ",",
+           "}};",
+           "// One interval search for all of them: interval k is the number of starts s with RAL >= s (the",
+           "// first start is -inf, so k = 0 only for NaN; the padding NaNs never count). On each interval",
+           "// every such family keeps one piece: kAlphaIntervalPieces[k][f] (in kAlphaPieces).",
+           f"inline constexpr std::size_t kAlphaIntervalStartCount = {len(interval_starts) + (-len(interval_starts) % 4)};  // a multiple of 4",
+           "inline constexpr std::array<double, kAlphaIntervalStartCount> kAlphaIntervalStarts = {{",
+           *[f"    {cpp_double(t)}," for t in interval_starts + [math.nan] * (-len(interval_starts) % 4)],
+           "}};",
+           f"inline constexpr std::size_t kAlphaIntervalCount = {len(interval_rows)};",
+           "inline constexpr std::array<std::array<std::uint8_t, kAlphaIntervalFamilyCount>, kAlphaIntervalCount> kAlphaIntervalPieces = {{",
+           *[f"    {{{{{', '.join(str(v) for v in r)}}}}},  // " + ("NaN" if k == 0 else f"RAL >= {cpp_double(interval_starts[k - 1])}")
+             for k, r in enumerate(interval_rows)],
            "}};\n",
            "// Where the piecewise families switch pieces (RAL in rad, BETA in deg), as printed.",
            "struct Breakpoint {\n    const char* family;\n    const char* variable;\n    double value;\n};",

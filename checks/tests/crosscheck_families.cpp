@@ -543,6 +543,37 @@ TEST_CASE("the batched families (alpha polynomials evaluated together) equal the
               << " points (breakpoints +/- 3 ulps and random), values and partials bit-identical\n";
 }
 
+TEST_CASE("one alpha interval search selects every piecewise family's piece as its own tests do",
+          "[crosscheck][families][fast][batch]") {
+    // The nine families piecewise in RAL alone read the lane of RAL's interval (kAlphaPieceLanes)
+    // instead of testing their own pieces' bounds. Here every family at every interval start (the
+    // other families' breakpoints too) and its 3 neighbouring doubles either side, at +-0 and
+    // NaN: NAME_h and NAME_hd give NAME's and NAME_d's bits (NaN where they give NaN). Not at
+    // +-inf, as for every lane of the batch: a piece of lower degree than its set of lanes starts
+    // with zeros, and 0 * inf is NaN.
+    std::vector<double> rals = {0.0, -0.0, std::numeric_limits<double>::quiet_NaN()};
+    for (const double start : gen::kAlphaIntervalStarts)
+        if (std::isfinite(start))
+            for (int k = -kUlpsAroundBreakpoint; k <= kUlpsAroundBreakpoint; ++k) rals.push_back(step_ulps(start, k));
+    auto same = [](double a, double b) { return (std::isnan(a) && std::isnan(b)) || std::memcmp(&a, &b, sizeof a) == 0; };
+    int compared = 0;
+    for (const char* family : gen::kAlphaIntervalFamilies) {
+        const FamilyForms& f = forms().at(family);
+        for (const double ral : rals) {
+            INFO(family << " at RAL = " << std::setprecision(17) << ral);
+            double d = 0, db = 0;
+            CHECK(same(f.fast.value(slots(), {ral}), f.batched.value(slots(), {ral})));
+            CHECK(same(f.fast.partial(slots(), {ral}, &d), f.batched.partial(slots(), {ral}, &db)));
+            CHECK(same(d, db));
+            ++compared;
+        }
+    }
+    CHECK(compared == 9 * int(rals.size()));
+    std::cout << "\n[crosscheck] alpha interval search: " << compared << " family points ("
+              << gen::kAlphaIntervalFamilies.size() << " families, every interval start +/- 3 ulps, +-0, NaN), "
+              << "values and partials bit-identical\n";
+}
+
 TEST_CASE("the alpha polynomial batch gives the same bits in every instruction set the CPU has",
           "[crosscheck][families][fast][batch]") {
     // FastModel uses the widest (AVX-512, else AVX, else SSE2): the test above holds that one to
@@ -571,10 +602,14 @@ TEST_CASE("the alpha polynomial batch gives the same bits in every instruction s
             alpha.evaluate_with_slopes(ral, H, DH);
             alpha.evaluate(ral, Hi, isa);
             alpha.evaluate_with_slopes(ral, Hs, DHs, isa);
-            const std::size_t bytes = gen::kAlphaLaneCount * sizeof(double);
-            mismatches += std::memcmp(H, Hi, bytes) != 0;
-            mismatches += std::memcmp(H, Hs, bytes) != 0;
-            mismatches += std::memcmp(DH, DHs, bytes) != 0;
+            // The lanes, and the pieces that RAL's interval selects.
+            for (const auto& [first, count] : {std::pair{std::size_t{0}, gen::kAlphaLaneCount},
+                                              std::pair{gen::kAlphaPieceValues, gen::kAlphaIntervalFamilyCount}}) {
+                const std::size_t bytes = count * sizeof(double);
+                mismatches += std::memcmp(H + first, Hi + first, bytes) != 0;
+                mismatches += std::memcmp(H + first, Hs + first, bytes) != 0;
+                mismatches += std::memcmp(DH + first, DHs + first, bytes) != 0;
+            }
         }
         INFO("instruction set " << static_cast<int>(isa));
         CHECK(mismatches == 0);

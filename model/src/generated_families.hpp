@@ -45,15 +45,15 @@ F15_FAMILY double CFZ1_d([[maybe_unused]] const double* E, double RAL, double DE
 }
 
 F15_FAMILY double CFZ1_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL, double DELESR) {
-    const double h0 = H[25];
+    const double h0 = H[12];
     const double h1 = E[5];
     const double h2 = E[6];
     return h0 + DELESR*(h1 + DELESR*(h2));
 }
 
 F15_FAMILY double CFZ1_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double DELESR, double* d) {
-    const double h0 = H[25];
-    const double dh0 = DH[25];
+    const double h0 = H[12];
+    const double dh0 = DH[12];
     const double h1 = E[5];
     const double h2 = E[6];
     d[0] = dh0;
@@ -95,15 +95,15 @@ F15_FAMILY double CFX2_d([[maybe_unused]] const double* E, double RAL, double DE
 }
 
 F15_FAMILY double CFX2_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL, double DELESR) {
-    const double h0 = H[26];
+    const double h0 = H[13];
     const double h1 = E[17];
     const double h2 = E[18];
     return h0 + DELESR*(h1 + DELESR*(h2));
 }
 
 F15_FAMILY double CFX2_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double DELESR, double* d) {
-    const double h0 = H[26];
-    const double dh0 = DH[26];
+    const double h0 = H[13];
+    const double dh0 = DH[13];
     const double h1 = E[17];
     const double h2 = E[18];
     d[0] = dh0;
@@ -138,21 +138,21 @@ F15_FAMILY double CFY1_d([[maybe_unused]] const double* E, double RAL, double RA
 }
 
 F15_FAMILY double CFY1_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL, double RABET, double DELESR) {
-    const double h0 = H[20];
-    const double h1 = H[45];
-    const double h2 = H[46];
+    const double h0 = H[9];
+    const double h1 = H[21];
+    const double h2 = H[22];
     const double h3 = E[30];
     const double h4 = E[31];
     return h0 + DELESR*(h1) + RABET*(h2 + DELESR*(h3) + RABET*(h4));
 }
 
 F15_FAMILY double CFY1_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double RABET, double DELESR, double* d) {
-    const double h0 = H[20];
-    const double dh0 = DH[20];
-    const double h1 = H[45];
-    const double dh1 = DH[45];
-    const double h2 = H[46];
-    const double dh2 = DH[46];
+    const double h0 = H[9];
+    const double dh0 = DH[9];
+    const double h1 = H[21];
+    const double dh1 = DH[21];
+    const double h2 = H[22];
+    const double dh2 = DH[22];
     const double h3 = E[30];
     const double h4 = E[31];
     d[0] = dh0 + dh1*DELESR + dh2*RABET;
@@ -205,42 +205,12 @@ F15_FAMILY double CFYP_d([[maybe_unused]] const double* E, double RAL, double* d
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-F15_FAMILY double CFYP_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL) {
-    if ((RAL <= 0.52359998)) {
-        const double h0 = H[0];
-        return h0;
-    }
-    if ((RAL <= 0.610865)) {
-        const double h0 = H[27];
-        return h0;
-    }
-    if ((RAL > 0.610865)) {
-        const double h0 = E[46];
-        return h0;
-    }
-    return std::numeric_limits<double>::quiet_NaN();
-}
+// CFYP's piece at RAL: the batch computes the piece of RAL's alpha interval alone.
+F15_FAMILY double CFYP_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL) { return H[40]; }
 
 F15_FAMILY double CFYP_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double* d) {
-    if ((RAL <= 0.52359998)) {
-        const double h0 = H[0];
-        const double dh0 = DH[0];
-        d[0] = dh0;
-        return h0;
-    }
-    if ((RAL <= 0.610865)) {
-        const double h0 = H[27];
-        const double dh0 = DH[27];
-        d[0] = dh0;
-        return h0;
-    }
-    if ((RAL > 0.610865)) {
-        const double h0 = E[46];
-        d[0] = 0.0;
-        return h0;
-    }
-    for (int i = 0; i < 1; ++i) d[i] = std::numeric_limits<double>::quiet_NaN();
-    return std::numeric_limits<double>::quiet_NaN();
+    d[0] = DH[40];
+    return H[40];
 }
 
 F15_FAMILY double CFYR([[maybe_unused]] const double* E, double RAL) {
@@ -310,61 +280,12 @@ F15_FAMILY double CFYR_d([[maybe_unused]] const double* E, double RAL, double* d
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-F15_FAMILY double CFYR_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL) {
-    if ((RAL < -0.06981)) {
-        const double h0 = E[47];
-        return h0;
-    }
-    if ((RAL < 0.0)) {
-        const double h0 = H[28];
-        return h0;
-    }
-    if ((RAL < 0.523599)) {
-        const double h0 = H[13];
-        return h0;
-    }
-    if ((RAL < 0.61087)) {
-        const double h0 = H[29];
-        return h0;
-    }
-    if ((RAL >= 0.61087)) {
-        const double h0 = E[64];
-        return h0;
-    }
-    return std::numeric_limits<double>::quiet_NaN();
-}
+// CFYR's piece at RAL: the batch computes the piece of RAL's alpha interval alone.
+F15_FAMILY double CFYR_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL) { return H[46]; }
 
 F15_FAMILY double CFYR_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double* d) {
-    if ((RAL < -0.06981)) {
-        const double h0 = E[47];
-        d[0] = 0.0;
-        return h0;
-    }
-    if ((RAL < 0.0)) {
-        const double h0 = H[28];
-        const double dh0 = DH[28];
-        d[0] = dh0;
-        return h0;
-    }
-    if ((RAL < 0.523599)) {
-        const double h0 = H[13];
-        const double dh0 = DH[13];
-        d[0] = dh0;
-        return h0;
-    }
-    if ((RAL < 0.61087)) {
-        const double h0 = H[29];
-        const double dh0 = DH[29];
-        d[0] = dh0;
-        return h0;
-    }
-    if ((RAL >= 0.61087)) {
-        const double h0 = E[64];
-        d[0] = 0.0;
-        return h0;
-    }
-    for (int i = 0; i < 1; ++i) d[i] = std::numeric_limits<double>::quiet_NaN();
-    return std::numeric_limits<double>::quiet_NaN();
+    d[0] = DH[46];
+    return H[46];
 }
 
 F15_FAMILY double CYDAD([[maybe_unused]] const double* E, double RAL) {
@@ -412,43 +333,12 @@ F15_FAMILY double CYDAD_d([[maybe_unused]] const double* E, double RAL, double* 
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-F15_FAMILY double CYDAD_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL) {
-    if ((RAL <= 0.55851)) {
-        const double h0 = H[7];
-        return h0;
-    }
-    if ((RAL < 0.61087)) {
-        const double h0 = H[30];
-        return h0;
-    }
-    if ((RAL >= 0.61087)) {
-        const double h0 = H[1];
-        return h0;
-    }
-    return std::numeric_limits<double>::quiet_NaN();
-}
+// CYDAD's piece at RAL: the batch computes the piece of RAL's alpha interval alone.
+F15_FAMILY double CYDAD_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL) { return H[41]; }
 
 F15_FAMILY double CYDAD_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double* d) {
-    if ((RAL <= 0.55851)) {
-        const double h0 = H[7];
-        const double dh0 = DH[7];
-        d[0] = dh0;
-        return h0;
-    }
-    if ((RAL < 0.61087)) {
-        const double h0 = H[30];
-        const double dh0 = DH[30];
-        d[0] = dh0;
-        return h0;
-    }
-    if ((RAL >= 0.61087)) {
-        const double h0 = H[1];
-        const double dh0 = DH[1];
-        d[0] = dh0;
-        return h0;
-    }
-    for (int i = 0; i < 1; ++i) d[i] = std::numeric_limits<double>::quiet_NaN();
-    return std::numeric_limits<double>::quiet_NaN();
+    d[0] = DH[41];
+    return H[41];
 }
 
 F15_FAMILY double CYDRD([[maybe_unused]] const double* E, double RAL, double RARUD) {
@@ -474,18 +364,18 @@ F15_FAMILY double CYDRD_d([[maybe_unused]] const double* E, double RAL, double R
 }
 
 F15_FAMILY double CYDRD_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL, double RARUD) {
-    const double h0 = H[14];
-    const double h1 = H[47];
+    const double h0 = H[4];
+    const double h1 = H[23];
     const double h2 = E[98];
     const double h3 = E[99];
     return h0 + RARUD*(h1 + RARUD*(h2 + RARUD*(h3)));
 }
 
 F15_FAMILY double CYDRD_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double RARUD, double* d) {
-    const double h0 = H[14];
-    const double dh0 = DH[14];
-    const double h1 = H[47];
-    const double dh1 = DH[47];
+    const double h0 = H[4];
+    const double dh0 = DH[4];
+    const double h1 = H[23];
+    const double dh1 = DH[23];
     const double h2 = E[98];
     const double h3 = E[99];
     d[0] = dh0 + dh1*RARUD;
@@ -522,24 +412,24 @@ F15_FAMILY double CYDTD_d([[maybe_unused]] const double* E, double RAL, double D
 }
 
 F15_FAMILY double CYDTD_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL, double DELESR) {
-    const double h0 = H[8];
-    const double h1 = H[31];
-    const double h2 = H[40];
-    const double h3 = H[48];
+    const double h0 = H[1];
+    const double h1 = H[14];
+    const double h2 = H[16];
+    const double h3 = H[24];
     const double h4 = E[118];
     const double h5 = E[119];
     return h0 + DELESR*(h1 + DELESR*(h2 + DELESR*(h3 + DELESR*(h4 + DELESR*(h5)))));
 }
 
 F15_FAMILY double CYDTD_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double DELESR, double* d) {
-    const double h0 = H[8];
-    const double dh0 = DH[8];
-    const double h1 = H[31];
-    const double dh1 = DH[31];
-    const double h2 = H[40];
-    const double dh2 = DH[40];
-    const double h3 = H[48];
-    const double dh3 = DH[48];
+    const double h0 = H[1];
+    const double dh0 = DH[1];
+    const double h1 = H[14];
+    const double dh1 = DH[14];
+    const double h2 = H[16];
+    const double dh2 = DH[16];
+    const double h3 = H[24];
+    const double dh3 = DH[24];
     const double h4 = E[118];
     const double h5 = E[119];
     d[0] = dh0 + dh1*DELESR + dh2*DELESR*DELESR + dh3*DELESR*DELESR*DELESR;
@@ -570,18 +460,18 @@ F15_FAMILY double CML1_d([[maybe_unused]] const double* E, double RAL, double RA
 }
 
 F15_FAMILY double CML1_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL, double RABET) {
-    const double h0 = H[15];
-    const double h1 = H[49];
+    const double h0 = H[5];
+    const double h1 = H[25];
     const double h2 = E[130];
     const double h3 = E[131];
     return h0 + RABET*(h1 + RABET*(h2 + RABET*(h3)));
 }
 
 F15_FAMILY double CML1_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double RABET, double* d) {
-    const double h0 = H[15];
-    const double dh0 = DH[15];
-    const double h1 = H[49];
-    const double dh1 = DH[49];
+    const double h0 = H[5];
+    const double dh0 = DH[5];
+    const double h1 = H[25];
+    const double dh1 = DH[25];
     const double h2 = E[130];
     const double h3 = E[131];
     d[0] = dh0 + dh1*RABET;
@@ -634,43 +524,12 @@ F15_FAMILY double CMLP_d([[maybe_unused]] const double* E, double RAL, double* d
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-F15_FAMILY double CMLP_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL) {
-    if ((RAL <= 0.29671)) {
-        const double h0 = H[9];
-        return h0;
-    }
-    if ((RAL <= 0.34907)) {
-        const double h0 = H[32];
-        return h0;
-    }
-    if ((RAL > 0.34907)) {
-        const double h0 = H[24];
-        return h0;
-    }
-    return std::numeric_limits<double>::quiet_NaN();
-}
+// CMLP's piece at RAL: the batch computes the piece of RAL's alpha interval alone.
+F15_FAMILY double CMLP_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL) { return H[45]; }
 
 F15_FAMILY double CMLP_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double* d) {
-    if ((RAL <= 0.29671)) {
-        const double h0 = H[9];
-        const double dh0 = DH[9];
-        d[0] = dh0;
-        return h0;
-    }
-    if ((RAL <= 0.34907)) {
-        const double h0 = H[32];
-        const double dh0 = DH[32];
-        d[0] = dh0;
-        return h0;
-    }
-    if ((RAL > 0.34907)) {
-        const double h0 = H[24];
-        const double dh0 = DH[24];
-        d[0] = dh0;
-        return h0;
-    }
-    for (int i = 0; i < 1; ++i) d[i] = std::numeric_limits<double>::quiet_NaN();
-    return std::numeric_limits<double>::quiet_NaN();
+    d[0] = DH[45];
+    return H[45];
 }
 
 F15_FAMILY double CMLR([[maybe_unused]] const double* E, double RAL) {
@@ -718,43 +577,12 @@ F15_FAMILY double CMLR_d([[maybe_unused]] const double* E, double RAL, double* d
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-F15_FAMILY double CMLR_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL) {
-    if ((RAL <= 0.7854)) {
-        const double h0 = H[10];
-        return h0;
-    }
-    if ((RAL <= 0.87266)) {
-        const double h0 = H[33];
-        return h0;
-    }
-    if ((RAL > 0.87266)) {
-        const double h0 = H[2];
-        return h0;
-    }
-    return std::numeric_limits<double>::quiet_NaN();
-}
+// CMLR's piece at RAL: the batch computes the piece of RAL's alpha interval alone.
+F15_FAMILY double CMLR_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL) { return H[42]; }
 
 F15_FAMILY double CMLR_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double* d) {
-    if ((RAL <= 0.7854)) {
-        const double h0 = H[10];
-        const double dh0 = DH[10];
-        d[0] = dh0;
-        return h0;
-    }
-    if ((RAL <= 0.87266)) {
-        const double h0 = H[33];
-        const double dh0 = DH[33];
-        d[0] = dh0;
-        return h0;
-    }
-    if ((RAL > 0.87266)) {
-        const double h0 = H[2];
-        const double dh0 = DH[2];
-        d[0] = dh0;
-        return h0;
-    }
-    for (int i = 0; i < 1; ++i) d[i] = std::numeric_limits<double>::quiet_NaN();
-    return std::numeric_limits<double>::quiet_NaN();
+    d[0] = DH[42];
+    return H[42];
 }
 
 F15_FAMILY double CLDAD([[maybe_unused]] const double* E, double RAL, double DELESR) {
@@ -776,16 +604,16 @@ F15_FAMILY double CLDAD_d([[maybe_unused]] const double* E, double RAL, double D
 }
 
 F15_FAMILY double CLDAD_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL, double DELESR) {
-    const double h0 = H[16];
-    const double h1 = H[50];
+    const double h0 = H[6];
+    const double h1 = H[26];
     return h0 + DELESR*(h1);
 }
 
 F15_FAMILY double CLDAD_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double DELESR, double* d) {
-    const double h0 = H[16];
-    const double dh0 = DH[16];
-    const double h1 = H[50];
-    const double dh1 = DH[50];
+    const double h0 = H[6];
+    const double dh0 = DH[6];
+    const double h1 = H[26];
+    const double dh1 = DH[26];
     d[0] = dh0 + dh1*DELESR;
     d[1] = h1;
     return h0 + DELESR*(h1);
@@ -814,18 +642,18 @@ F15_FAMILY double CLDRD_d([[maybe_unused]] const double* E, double RAL, double R
 }
 
 F15_FAMILY double CLDRD_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL, double RARUD) {
-    const double h0 = H[17];
-    const double h1 = H[51];
+    const double h0 = H[7];
+    const double h1 = H[27];
     const double h2 = E[194];
     const double h3 = E[195];
     return h0 + RARUD*(h1 + RARUD*(h2 + RARUD*(h3)));
 }
 
 F15_FAMILY double CLDRD_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double RARUD, double* d) {
-    const double h0 = H[17];
-    const double dh0 = DH[17];
-    const double h1 = H[51];
-    const double dh1 = DH[51];
+    const double h0 = H[7];
+    const double dh0 = DH[7];
+    const double h1 = H[27];
+    const double dh1 = DH[27];
     const double h2 = E[194];
     const double h3 = E[195];
     d[0] = dh0 + dh1*RARUD;
@@ -862,24 +690,24 @@ F15_FAMILY double CLDTD_d([[maybe_unused]] const double* E, double RAL, double D
 }
 
 F15_FAMILY double CLDTD_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL, double DELESR) {
-    const double h0 = H[11];
-    const double h1 = H[34];
-    const double h2 = H[41];
-    const double h3 = H[52];
+    const double h0 = H[2];
+    const double h1 = H[15];
+    const double h2 = H[17];
+    const double h3 = H[28];
     const double h4 = E[214];
     const double h5 = E[215];
     return h0 + DELESR*(h1 + DELESR*(h2 + DELESR*(h3 + DELESR*(h4 + DELESR*(h5)))));
 }
 
 F15_FAMILY double CLDTD_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double DELESR, double* d) {
-    const double h0 = H[11];
-    const double dh0 = DH[11];
-    const double h1 = H[34];
-    const double dh1 = DH[34];
-    const double h2 = H[41];
-    const double dh2 = DH[41];
-    const double h3 = H[52];
-    const double dh3 = DH[52];
+    const double h0 = H[2];
+    const double dh0 = DH[2];
+    const double h1 = H[15];
+    const double dh1 = DH[15];
+    const double h2 = H[17];
+    const double dh2 = DH[17];
+    const double h3 = H[28];
+    const double dh3 = DH[28];
     const double h4 = E[214];
     const double h5 = E[215];
     d[0] = dh0 + dh1*DELESR + dh2*DELESR*DELESR + dh3*DELESR*DELESR*DELESR;
@@ -930,41 +758,12 @@ F15_FAMILY double DCLB_d([[maybe_unused]] const double* E, double RAL, double* d
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-F15_FAMILY double DCLB_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL) {
-    if ((RAL < 0.0)) {
-        const double h0 = E[216];
-        return h0;
-    }
-    if ((RAL < 0.209434)) {
-        const double h0 = H[35];
-        return h0;
-    }
-    if ((RAL >= 0.209434)) {
-        const double h0 = E[221];
-        return h0;
-    }
-    return std::numeric_limits<double>::quiet_NaN();
-}
+// DCLB's piece at RAL: the batch computes the piece of RAL's alpha interval alone.
+F15_FAMILY double DCLB_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL) { return H[48]; }
 
 F15_FAMILY double DCLB_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double* d) {
-    if ((RAL < 0.0)) {
-        const double h0 = E[216];
-        d[0] = 0.0;
-        return h0;
-    }
-    if ((RAL < 0.209434)) {
-        const double h0 = H[35];
-        const double dh0 = DH[35];
-        d[0] = dh0;
-        return h0;
-    }
-    if ((RAL >= 0.209434)) {
-        const double h0 = E[221];
-        d[0] = 0.0;
-        return h0;
-    }
-    for (int i = 0; i < 1; ++i) d[i] = std::numeric_limits<double>::quiet_NaN();
-    return std::numeric_limits<double>::quiet_NaN();
+    d[0] = DH[48];
+    return H[48];
 }
 
 F15_FAMILY double CMM1([[maybe_unused]] const double* E, double RAL, double DELESR) {
@@ -990,18 +789,18 @@ F15_FAMILY double CMM1_d([[maybe_unused]] const double* E, double RAL, double DE
 }
 
 F15_FAMILY double CMM1_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL, double DELESR) {
-    const double h0 = H[18];
-    const double h1 = H[53];
+    const double h0 = H[8];
+    const double h1 = H[29];
     const double h2 = E[232];
     const double h3 = E[233];
     return h0 + DELESR*(h1 + DELESR*(h2 + DELESR*(h3)));
 }
 
 F15_FAMILY double CMM1_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double DELESR, double* d) {
-    const double h0 = H[18];
-    const double dh0 = DH[18];
-    const double h1 = H[53];
-    const double dh1 = DH[53];
+    const double h0 = H[8];
+    const double dh0 = DH[8];
+    const double h1 = H[29];
+    const double dh1 = DH[29];
     const double h2 = E[232];
     const double h3 = E[233];
     d[0] = dh0 + dh1*DELESR;
@@ -1054,43 +853,12 @@ F15_FAMILY double CMMQ_OLD_d([[maybe_unused]] const double* E, double RAL, doubl
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-F15_FAMILY double CMMQ_OLD_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL) {
-    if ((RAL < 0.25307)) {
-        const double h0 = H[3];
-        return h0;
-    }
-    if ((RAL <= 0.29671)) {
-        const double h0 = H[36];
-        return h0;
-    }
-    if ((RAL > 0.29671)) {
-        const double h0 = H[21];
-        return h0;
-    }
-    return std::numeric_limits<double>::quiet_NaN();
-}
+// CMMQ_OLD's piece at RAL: the batch computes the piece of RAL's alpha interval alone.
+F15_FAMILY double CMMQ_OLD_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL) { return H[43]; }
 
 F15_FAMILY double CMMQ_OLD_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double* d) {
-    if ((RAL < 0.25307)) {
-        const double h0 = H[3];
-        const double dh0 = DH[3];
-        d[0] = dh0;
-        return h0;
-    }
-    if ((RAL <= 0.29671)) {
-        const double h0 = H[36];
-        const double dh0 = DH[36];
-        d[0] = dh0;
-        return h0;
-    }
-    if ((RAL > 0.29671)) {
-        const double h0 = H[21];
-        const double dh0 = DH[21];
-        d[0] = dh0;
-        return h0;
-    }
-    for (int i = 0; i < 1; ++i) d[i] = std::numeric_limits<double>::quiet_NaN();
-    return std::numeric_limits<double>::quiet_NaN();
+    d[0] = DH[43];
+    return H[43];
 }
 
 F15_FAMILY double CMN1([[maybe_unused]] const double* E, double RAL, double RABET, double DELESR) {
@@ -1127,29 +895,29 @@ F15_FAMILY double CMN1_d([[maybe_unused]] const double* E, double RAL, double RA
 }
 
 F15_FAMILY double CMN1_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL, double RABET, double DELESR) {
-    const double h0 = H[4];
-    const double h1 = H[54];
-    const double h2 = H[42];
-    const double h3 = H[55];
-    const double h4 = H[43];
-    const double h5 = H[44];
+    const double h0 = H[0];
+    const double h1 = H[30];
+    const double h2 = H[18];
+    const double h3 = H[31];
+    const double h4 = H[19];
+    const double h5 = H[20];
     const double h6 = E[278];
     return h0 + DELESR*(h1 + DELESR*(h2)) + RABET*(h3 + DELESR*(h4) + RABET*(h5 + RABET*(h6)));
 }
 
 F15_FAMILY double CMN1_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double RABET, double DELESR, double* d) {
-    const double h0 = H[4];
-    const double dh0 = DH[4];
-    const double h1 = H[54];
-    const double dh1 = DH[54];
-    const double h2 = H[42];
-    const double dh2 = DH[42];
-    const double h3 = H[55];
-    const double dh3 = DH[55];
-    const double h4 = H[43];
-    const double dh4 = DH[43];
-    const double h5 = H[44];
-    const double dh5 = DH[44];
+    const double h0 = H[0];
+    const double dh0 = DH[0];
+    const double h1 = H[30];
+    const double dh1 = DH[30];
+    const double h2 = H[18];
+    const double dh2 = DH[18];
+    const double h3 = H[31];
+    const double dh3 = DH[31];
+    const double h4 = H[19];
+    const double dh4 = DH[19];
+    const double h5 = H[20];
+    const double dh5 = DH[20];
     const double h6 = E[278];
     d[0] = dh0 + dh1*DELESR + dh2*DELESR*DELESR + dh3*RABET + dh4*RABET*DELESR + dh5*RABET*RABET;
     d[1] = h3 + h4*DELESR + h5*2.0*RABET + h6*3.0*RABET*RABET;
@@ -1199,14 +967,14 @@ F15_FAMILY double CNDRD_d([[maybe_unused]] const double* E, double RAL, double R
 }
 
 F15_FAMILY double CNDRD_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL, double RBETA, double RARUD, double DELESR) {
-    const double h0 = H[12];
-    const double h1 = H[56];
-    const double h2 = H[57];
+    const double h0 = H[3];
+    const double h1 = H[32];
+    const double h2 = H[33];
     const double h3 = E[292];
     const double h4 = E[293];
     const double h5 = E[294];
-    const double h6 = H[58];
-    const double h7 = H[59];
+    const double h6 = H[34];
+    const double h7 = H[35];
     const double h8 = E[299];
     const double h9 = E[300];
     const double h10 = E[301];
@@ -1214,19 +982,19 @@ F15_FAMILY double CNDRD_h([[maybe_unused]] const double* E, const double* H, [[m
 }
 
 F15_FAMILY double CNDRD_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double RBETA, double RARUD, double DELESR, double* d) {
-    const double h0 = H[12];
-    const double dh0 = DH[12];
-    const double h1 = H[56];
-    const double dh1 = DH[56];
-    const double h2 = H[57];
-    const double dh2 = DH[57];
+    const double h0 = H[3];
+    const double dh0 = DH[3];
+    const double h1 = H[32];
+    const double dh1 = DH[32];
+    const double h2 = H[33];
+    const double dh2 = DH[33];
     const double h3 = E[292];
     const double h4 = E[293];
     const double h5 = E[294];
-    const double h6 = H[58];
-    const double dh6 = DH[58];
-    const double h7 = H[59];
-    const double dh7 = DH[59];
+    const double h6 = H[34];
+    const double dh6 = DH[34];
+    const double h7 = H[35];
+    const double dh7 = DH[35];
     const double h8 = E[299];
     const double h9 = E[300];
     const double h10 = E[301];
@@ -1258,17 +1026,17 @@ F15_FAMILY double CNDAD_d([[maybe_unused]] const double* E, double RAL, double D
 }
 
 F15_FAMILY double CNDAD_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL, double DAILA) {
-    const double h0 = H[22];
-    const double h1 = H[60];
+    const double h0 = H[10];
+    const double h1 = H[36];
     const double h2 = E[311];
     return h0 + DAILA*(h1 + DAILA*(DAILA*(h2)));
 }
 
 F15_FAMILY double CNDAD_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double DAILA, double* d) {
-    const double h0 = H[22];
-    const double dh0 = DH[22];
-    const double h1 = H[60];
-    const double dh1 = DH[60];
+    const double h0 = H[10];
+    const double dh0 = DH[10];
+    const double h1 = H[36];
+    const double dh1 = DH[36];
     const double h2 = E[311];
     d[0] = dh0 + dh1*DAILA;
     d[1] = h1 + h2*3.0*DAILA*DAILA;
@@ -1320,43 +1088,12 @@ F15_FAMILY double CMNP_d([[maybe_unused]] const double* E, double RAL, double* d
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-F15_FAMILY double CMNP_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL) {
-    if ((RAL <= 0.55851)) {
-        const double h0 = H[5];
-        return h0;
-    }
-    if ((RAL < 0.61087)) {
-        const double h0 = H[37];
-        return h0;
-    }
-    if ((RAL >= 0.61087)) {
-        const double h0 = H[6];
-        return h0;
-    }
-    return std::numeric_limits<double>::quiet_NaN();
-}
+// CMNP's piece at RAL: the batch computes the piece of RAL's alpha interval alone.
+F15_FAMILY double CMNP_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL) { return H[44]; }
 
 F15_FAMILY double CMNP_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double* d) {
-    if ((RAL <= 0.55851)) {
-        const double h0 = H[5];
-        const double dh0 = DH[5];
-        d[0] = dh0;
-        return h0;
-    }
-    if ((RAL < 0.61087)) {
-        const double h0 = H[37];
-        const double dh0 = DH[37];
-        d[0] = dh0;
-        return h0;
-    }
-    if ((RAL >= 0.61087)) {
-        const double h0 = H[6];
-        const double dh0 = DH[6];
-        d[0] = dh0;
-        return h0;
-    }
-    for (int i = 0; i < 1; ++i) d[i] = std::numeric_limits<double>::quiet_NaN();
-    return std::numeric_limits<double>::quiet_NaN();
+    d[0] = DH[44];
+    return H[44];
 }
 
 F15_FAMILY double CMNR([[maybe_unused]] const double* E, double RAL) {
@@ -1426,61 +1163,12 @@ F15_FAMILY double CMNR_d([[maybe_unused]] const double* E, double RAL, double* d
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-F15_FAMILY double CMNR_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL) {
-    if ((RAL <= -0.069813)) {
-        const double h0 = E[336];
-        return h0;
-    }
-    if ((RAL < 0.0)) {
-        const double h0 = H[38];
-        return h0;
-    }
-    if ((RAL <= 0.78539801)) {
-        const double h0 = H[19];
-        return h0;
-    }
-    if ((RAL <= 0.95993102)) {
-        const double h0 = H[39];
-        return h0;
-    }
-    if ((RAL > 0.95993102)) {
-        const double h0 = E[353];
-        return h0;
-    }
-    return std::numeric_limits<double>::quiet_NaN();
-}
+// CMNR's piece at RAL: the batch computes the piece of RAL's alpha interval alone.
+F15_FAMILY double CMNR_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL) { return H[47]; }
 
 F15_FAMILY double CMNR_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double* d) {
-    if ((RAL <= -0.069813)) {
-        const double h0 = E[336];
-        d[0] = 0.0;
-        return h0;
-    }
-    if ((RAL < 0.0)) {
-        const double h0 = H[38];
-        const double dh0 = DH[38];
-        d[0] = dh0;
-        return h0;
-    }
-    if ((RAL <= 0.78539801)) {
-        const double h0 = H[19];
-        const double dh0 = DH[19];
-        d[0] = dh0;
-        return h0;
-    }
-    if ((RAL <= 0.95993102)) {
-        const double h0 = H[39];
-        const double dh0 = DH[39];
-        d[0] = dh0;
-        return h0;
-    }
-    if ((RAL > 0.95993102)) {
-        const double h0 = E[353];
-        d[0] = 0.0;
-        return h0;
-    }
-    for (int i = 0; i < 1; ++i) d[i] = std::numeric_limits<double>::quiet_NaN();
-    return std::numeric_limits<double>::quiet_NaN();
+    d[0] = DH[47];
+    return H[47];
 }
 
 F15_FAMILY double CNDTD([[maybe_unused]] const double* E, double RAL, double DELESR) {
@@ -1504,17 +1192,17 @@ F15_FAMILY double CNDTD_d([[maybe_unused]] const double* E, double RAL, double D
 }
 
 F15_FAMILY double CNDTD_h([[maybe_unused]] const double* E, const double* H, [[maybe_unused]] double RAL, double DELESR) {
-    const double h0 = H[23];
-    const double h1 = H[61];
+    const double h0 = H[11];
+    const double h1 = H[37];
     const double h2 = E[363];
     return h0 + DELESR*(h1 + DELESR*(h2));
 }
 
 F15_FAMILY double CNDTD_hd([[maybe_unused]] const double* E, const double* H, const double* DH, [[maybe_unused]] double RAL, double DELESR, double* d) {
-    const double h0 = H[23];
-    const double dh0 = DH[23];
-    const double h1 = H[61];
-    const double dh1 = DH[61];
+    const double h0 = H[11];
+    const double dh0 = DH[11];
+    const double h1 = H[37];
+    const double dh1 = DH[37];
     const double h2 = E[363];
     d[0] = dh0 + dh1*DELESR;
     d[1] = h1 + h2*2.0*DELESR;

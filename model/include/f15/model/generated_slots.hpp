@@ -4,6 +4,8 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
+#include <limits>
 
 namespace f15::model::generated {
 
@@ -45,48 +47,24 @@ struct AlphaLane {
     int degree;
     double centre;
 };
-inline constexpr std::size_t kAlphaLaneCount = 62;
+inline constexpr std::size_t kAlphaLaneCount = 38;
 inline constexpr std::array<AlphaLane, kAlphaLaneCount> kAlphaLanes = {{
-    AlphaLane{32, 9, 0.087267},
-    AlphaLane{78, 9, 1.090833},
-    AlphaLane{164, 9, 1.221728},
-    AlphaLane{234, 9, -0.047998},
     AlphaLane{255, 9, 0.610865},
-    AlphaLane{312, 9, 0.104722},
-    AlphaLane{326, 9, 1.090833},
-    AlphaLane{65, 8, 0.104722},
     AlphaLane{100, 8, 0.610865},
-    AlphaLane{132, 8, -0.026178},
-    AlphaLane{151, 8, 0.218167},
     AlphaLane{196, 8, 0.610865},
     AlphaLane{279, 8, 0.610865},
-    AlphaLane{52, 7, 0.2618},
     AlphaLane{88, 7, 0.610865},
     AlphaLane{120, 7, 0.610865},
     AlphaLane{174, 7, 0.610865},
     AlphaLane{184, 7, 0.610865},
     AlphaLane{222, 7, 0.610865},
-    AlphaLane{341, 7, 0.392699},
     AlphaLane{19, 6, 0.610865},
-    AlphaLane{248, 6, 0.933753},
     AlphaLane{302, 6, 0.610865},
     AlphaLane{354, 6, 0.610865},
-    AlphaLane{145, 5, 0.959933},
     AlphaLane{0, 4, 0.610865},
     AlphaLane{12, 4, 0.610865},
-    AlphaLane{42, 3, 0.567232},
-    AlphaLane{48, 3, -0.034905},
-    AlphaLane{60, 3, 0.567235},
-    AlphaLane{74, 3, 0.58469},
     AlphaLane{109, 3, 0.610865},
-    AlphaLane{141, 3, 0.32289},
-    AlphaLane{160, 3, 0.82903},
     AlphaLane{205, 3, 0.610865},
-    AlphaLane{217, 3, 0.104717},
-    AlphaLane{244, 3, 0.27489},
-    AlphaLane{322, 3, 0.58469},
-    AlphaLane{337, 3, -0.034907},
-    AlphaLane{349, 3, 0.872665},
     AlphaLane{113, 2, 0.610865},
     AlphaLane{209, 2, 0.610865},
     AlphaLane{267, 2, 0.610865},
@@ -109,6 +87,95 @@ inline constexpr std::array<AlphaLane, kAlphaLaneCount> kAlphaLanes = {{
     AlphaLane{297, 1, 0.610865},
     AlphaLane{309, 1, 0.610865},
     AlphaLane{361, 1, 0.610865},
+}};
+
+// The pieces of the families piecewise in RAL alone, as lanes: the batch computes the piece
+// of RAL's alpha interval alone, family f's into H[kAlphaPieceValues + f].
+inline constexpr std::size_t kAlphaPieceCount = 31;
+inline constexpr std::array<AlphaLane, kAlphaPieceCount> kAlphaPieces = {{
+    AlphaLane{32, 9, 0.087267},
+    AlphaLane{42, 3, 0.567232},
+    AlphaLane{46, 0, 1.090831},
+    AlphaLane{47, 0, -0.209438},
+    AlphaLane{48, 3, -0.034905},
+    AlphaLane{52, 7, 0.2618},
+    AlphaLane{60, 3, 0.567235},
+    AlphaLane{64, 0, 1.090833},
+    AlphaLane{65, 8, 0.104722},
+    AlphaLane{74, 3, 0.58469},
+    AlphaLane{78, 9, 1.090833},
+    AlphaLane{132, 8, -0.026178},
+    AlphaLane{141, 3, 0.32289},
+    AlphaLane{145, 5, 0.959933},
+    AlphaLane{151, 8, 0.218167},
+    AlphaLane{160, 3, 0.82903},
+    AlphaLane{164, 9, 1.221728},
+    AlphaLane{216, 0, -0.174533},
+    AlphaLane{217, 3, 0.104717},
+    AlphaLane{221, 0, 0.890115},
+    AlphaLane{234, 9, -0.047998},
+    AlphaLane{244, 3, 0.27489},
+    AlphaLane{248, 6, 0.933753},
+    AlphaLane{312, 9, 0.104722},
+    AlphaLane{322, 3, 0.58469},
+    AlphaLane{326, 9, 1.090833},
+    AlphaLane{336, 0, -0.209439},
+    AlphaLane{337, 3, -0.034907},
+    AlphaLane{341, 7, 0.392699},
+    AlphaLane{349, 3, 0.872665},
+    AlphaLane{353, 0, 1.265364},
+}};
+inline constexpr std::size_t kAlphaPieceValues = 40;  // the first block after the lanes'
+inline constexpr std::size_t kAlphaIntervalFamilyCount = 9;
+inline constexpr std::array<const char*, kAlphaIntervalFamilyCount> kAlphaIntervalFamilies = {{
+    "CFYP", "CYDAD", "CMLR", "CMMQ_OLD", "CMNP", "CMLP", "CFYR", "CMNR", "DCLB",
+}};
+// One interval search for all of them: interval k is the number of starts s with RAL >= s (the
+// first start is -inf, so k = 0 only for NaN; the padding NaNs never count). On each interval
+// every such family keeps one piece: kAlphaIntervalPieces[k][f] (in kAlphaPieces).
+inline constexpr std::size_t kAlphaIntervalStartCount = 20;  // a multiple of 4
+inline constexpr std::array<double, kAlphaIntervalStartCount> kAlphaIntervalStarts = {{
+    -std::numeric_limits<double>::infinity(),
+    -0.06981299999999999,
+    -0.06981,
+    0.0,
+    0.209434,
+    0.25307,
+    0.29671000000000003,
+    0.34907000000000005,
+    0.523599,
+    0.5235999800000001,
+    0.5585100000000001,
+    0.6108650000000001,
+    0.61087,
+    0.7853980100000001,
+    0.7854000000000001,
+    0.8726600000000001,
+    0.9599310200000001,
+    std::numeric_limits<double>::quiet_NaN(),
+    std::numeric_limits<double>::quiet_NaN(),
+    std::numeric_limits<double>::quiet_NaN(),
+}};
+inline constexpr std::size_t kAlphaIntervalCount = 18;
+inline constexpr std::array<std::array<std::uint8_t, kAlphaIntervalFamilyCount>, kAlphaIntervalCount> kAlphaIntervalPieces = {{
+    {{0, 8, 14, 20, 23, 11, 3, 26, 17}},  // NaN
+    {{0, 8, 14, 20, 23, 11, 3, 26, 17}},  // RAL >= -std::numeric_limits<double>::infinity()
+    {{0, 8, 14, 20, 23, 11, 3, 27, 17}},  // RAL >= -0.06981299999999999
+    {{0, 8, 14, 20, 23, 11, 4, 27, 17}},  // RAL >= -0.06981
+    {{0, 8, 14, 20, 23, 11, 5, 28, 18}},  // RAL >= 0.0
+    {{0, 8, 14, 20, 23, 11, 5, 28, 19}},  // RAL >= 0.209434
+    {{0, 8, 14, 21, 23, 11, 5, 28, 19}},  // RAL >= 0.25307
+    {{0, 8, 14, 22, 23, 12, 5, 28, 19}},  // RAL >= 0.29671000000000003
+    {{0, 8, 14, 22, 23, 13, 5, 28, 19}},  // RAL >= 0.34907000000000005
+    {{0, 8, 14, 22, 23, 13, 6, 28, 19}},  // RAL >= 0.523599
+    {{1, 8, 14, 22, 23, 13, 6, 28, 19}},  // RAL >= 0.5235999800000001
+    {{1, 9, 14, 22, 24, 13, 6, 28, 19}},  // RAL >= 0.5585100000000001
+    {{2, 9, 14, 22, 24, 13, 6, 28, 19}},  // RAL >= 0.6108650000000001
+    {{2, 10, 14, 22, 25, 13, 7, 28, 19}},  // RAL >= 0.61087
+    {{2, 10, 14, 22, 25, 13, 7, 29, 19}},  // RAL >= 0.7853980100000001
+    {{2, 10, 15, 22, 25, 13, 7, 29, 19}},  // RAL >= 0.7854000000000001
+    {{2, 10, 16, 22, 25, 13, 7, 29, 19}},  // RAL >= 0.8726600000000001
+    {{2, 10, 16, 22, 25, 13, 7, 30, 19}},  // RAL >= 0.9599310200000001
 }};
 
 // Where the piecewise families switch pieces (RAL in rad, BETA in deg), as printed.
