@@ -33,6 +33,13 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+// A part's wall time and the CPU time of the report's threads (on a shared machine the CPU time
+// says what a quiet one would take: about CPU / threads where the part computes on all of them).
+struct Lap {
+    Clock::time_point wall = Clock::now();
+    std::clock_t cpu = std::clock();
+    std::pair<double, double> seconds() const { return {since(wall), double(std::clock() - cpu) / CLOCKS_PER_SEC}; }
+};
 
 std::string esc(const std::string& s) {
     std::string o;
@@ -101,7 +108,7 @@ summary{cursor:pointer})";
 }  // namespace
 
 ReportSummary write_report(const fs::path& out, std::ostream& progress) {
-    const auto t_all = Clock::now();
+    const Lap t_all;
     ReportSummary summary;
     const fs::path root = golden::repository_root();
     // Checked before any computing; the report is built in its staging folder and replaces the
@@ -109,7 +116,7 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
     io::OutputFolder folder(out, "report");
     const fs::path tmp = folder.staging();
     fs::create_directories(tmp / "figures");
-    std::map<std::string, double> part_seconds;
+    std::map<std::string, std::pair<double, double>> part_seconds;  // wall, CPU
 
     {
         const json claims = golden::load_claims();
@@ -130,19 +137,18 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
 
         // Every thesis run of every kind, independent runs on the machine's cores (the results are
         // those of one thread: golden/run_kinds.hpp), then each run's outputs in its kind's folder.
-        auto t0 = Clock::now();
+        Lap t0;
         const int jobs = golden::default_jobs();
         progress << "[report] computing the thesis's runs on " << jobs << (jobs == 1 ? " thread\n" : " threads\n") << std::flush;
         golden::compute_thesis_runs(jobs);
-        part_seconds["thesis runs, computed on " + std::to_string(jobs) + (jobs == 1 ? " thread" : " threads")] = since(t0);
-        t0 = Clock::now();
+        part_seconds["thesis runs, computed on " + std::to_string(jobs) + (jobs == 1 ? " thread" : " threads")] = t0.seconds();
+        t0 = Lap{};
         for (const auto* kind : golden::run_kinds())
             for (const auto& name : golden::thesis_names(*kind)) kind->write(name, tmp / kind->outputs() / name);
-        part_seconds["run outputs"] = since(t0);
+        part_seconds["run outputs"] = t0.seconds();
 
-        // The figures of each kind. Copies: the golden caches are cleared whenever a model edit
-        // is set (claim M1, variants).
-        t0 = Clock::now();
+        // The figures of each kind (from copies of the cached results).
+        t0 = Lap{};
         const auto cycle_names = golden::thesis_cycle_names();
         std::map<std::string, aircraft::CycleRunResult> cycle_results;
         std::map<std::string, std::vector<const aircraft::CycleRunResult*>> cycles_of_run;
@@ -160,11 +166,11 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
         const auto sims = golden::thesis_simulation_names();
         std::map<std::string, aircraft::SimulationResult> sim_results;
         for (const auto& name : sims) history_figure(sim_results[name] = golden::thesis_simulation(name), tmp / "figures" / (name + ".svg"));
-        part_seconds["bifurcation diagrams, cycle families and time histories"] = since(t0);
+        part_seconds["bifurcation diagrams, cycle families and time histories"] = t0.seconds();
 
         // The region maps: the two-parameter curves, with the one-parameter diagrams' special
         // points and the thesis's values marked.
-        t0 = Clock::now();
+        t0 = Lap{};
         std::map<std::string, aircraft::CurveRunResult> curve_results;
         for (const auto& name : golden::thesis_curve_names()) curve_results[name] = golden::thesis_curve(name);
         auto thesis_value = [&](const std::string& measure) {
@@ -201,13 +207,13 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
             maps.emplace_back(spec.id, std::move(m));
         }
         for (const auto& [name, m] : maps) region_map_figure(m, tmp / "figures" / (name + ".svg"));
-        part_seconds["region maps"] = since(t0);
+        part_seconds["region maps"] = t0.seconds();
 
         // The scorecard.
-        t0 = Clock::now();
+        t0 = Lap{};
         progress << "[report] scorecard\n" << std::flush;
         const auto results = golden::evaluate_claims(claims);
-        part_seconds["scorecard"] = since(t0);
+        part_seconds["scorecard"] = t0.seconds();
         for (const auto& c : results) {
             ++summary.claims;
             if (c.status == "reproduced") ++summary.reproduced;
@@ -418,7 +424,7 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
         }
 
         // Drift against the pinned baselines, the variant comparison, transcription sensitivity.
-        t0 = Clock::now();
+        t0 = Lap{};
         progress << "[report] drift and variants\n" << std::flush;
         h << "<h2 id=\"drift\">Drift against the pinned baselines</h2>\n";
         try {
@@ -473,31 +479,46 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
                 }
                 h << "</table>\n";
             }
+            part_seconds["drift"] = t0.seconds();
+            t0 = Lap{};
             h << "<h2 id=\"variants\">Variants</h2>\n<p class=\"small\">Each variant's change applied to every run; what moves against the "
                  "pinned baselines (special-point parameters and event times), and which claim checks change.</p>\n";
-            for (const auto& named : model::named_variants()) {
-                if (!named.in_report) continue;
-                const std::string v = named.name;
-                golden::set_model_edit([apply = named.apply](model::ModelVariant& m) { apply(m); }, v);
-                const auto moved = golden::compare_baselines(pinned, golden::compute_baselines(), claims);
-                const auto edited = golden::evaluate_claims(claims, true);
+            // Each variant's edit, its runs and claims computed as one job (independent jobs on the
+            // machine's cores, each on one thread with its own edit: the bits of one thread), then
+            // the section written in the table's order.
+            struct VariantStudy {
+                std::vector<golden::DriftItem> moved;
+                std::vector<golden::ClaimResult> edited;
                 // The edited model's runs of each thesis figure where something moved, to draw over the baseline's.
-                std::set<std::string> moved_runs;
-                for (const auto& d : moved) moved_runs.insert(d.what.substr(0, d.what.find(':')));
                 std::map<std::string, aircraft::RunResult> edited_runs;
                 std::vector<const CompositeSpec*> redrawn;
+            };
+            std::vector<const model::NamedVariant*> variants;
+            for (const auto& named : model::named_variants())
+                if (named.in_report) variants.push_back(&named);
+            std::vector<VariantStudy> studies(variants.size());
+            golden::run_jobs(golden::default_jobs(), variants.size(), [&](std::size_t i) {
+                const golden::ScopedModelEdit edit([apply = variants[i]->apply](model::ModelVariant& m) { apply(m); }, variants[i]->name);
+                VariantStudy& study = studies[i];
+                study.moved = golden::compare_baselines(pinned, golden::compute_baselines(), claims);
+                study.edited = golden::evaluate_claims(claims, true);
+                std::set<std::string> moved_runs;
+                for (const auto& d : study.moved) moved_runs.insert(d.what.substr(0, d.what.find(':')));
                 for (const auto& spec : figure_config.composites) {
                     if (std::none_of(spec.runs.begin(), spec.runs.end(), [&](const std::string& r) { return moved_runs.count(r) > 0; })) continue;
-                    redrawn.push_back(&spec);
+                    study.redrawn.push_back(&spec);
                     for (const auto& run : spec.runs) {
                         try {
-                            edited_runs.emplace(run, golden::thesis_run(run));
+                            study.edited_runs.emplace(run, golden::thesis_run(run));
                         } catch (const std::exception&) {
                             // A run that fails under the edit is listed in the moved table; nothing to draw.
                         }
                     }
                 }
-                golden::set_model_edit({}, "");
+            });
+            for (std::size_t vi = 0; vi < variants.size(); ++vi) {
+                const std::string v = variants[vi]->name;
+                const auto& [moved, edited, edited_runs, redrawn] = studies[vi];
                 h << "<h3>" << v << "</h3>\n<table><tr><th>moved</th><th>baseline</th><th>" << v << "</th><th>change</th></tr>\n";
                 int shown = 0;
                 for (const auto& d : moved) {
@@ -540,8 +561,8 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
         } catch (const std::runtime_error& e) {
             h << "<p class=\"bad\">No drift check: " << esc(e.what()) << "</p>\n";
         }
-        part_seconds["drift and variants"] = since(t0);
-        t0 = Clock::now();
+        part_seconds["variants"] = t0.seconds();
+        t0 = Lap{};
         progress << "[report] transcription sensitivity\n" << std::flush;
         h << "<h2 id=\"sensitivity\">Transcription sensitivity</h2>\n<p class=\"small\">Each numeric rejected candidate of the spec's "
              "ambiguity table (model/spec/MODEL-SPEC.md section 12) put in alone: how many claim checks move, the largest move in units of "
@@ -556,7 +577,7 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
               << num(r.largest_move_over_tolerance) << " " << esc(r.largest_move_check) << "</td><td class=\"small\">" << changes << "</td></tr>\n";
         }
         h << "</table>\n";
-        part_seconds["transcription sensitivity"] = since(t0);
+        part_seconds["transcription sensitivity"] = t0.seconds();
 
         h << "<h2 id=\"metadata\">Run metadata</h2>\n<table>\n";
         const std::time_t now = std::time(nullptr);
@@ -566,9 +587,10 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
         h << "<tr><th>compiler</th><td>" << esc(__VERSION__) << "</td></tr>\n<tr><th>flags</th><td>" << esc(F15_CXX_FLAGS) << "</td></tr>\n";
         h << "<tr><th>date</th><td>" << date << "</td></tr>\n";
         for (const auto& [part, s] : part_seconds)
-            h << "<tr><th>wall time: " << esc(part) << "</th><td>" << num(s) << " s</td></tr>\n";
-        summary.seconds = since(t_all);
-        h << "<tr><th>wall time: whole report</th><td>" << num(summary.seconds) << " s</td></tr>\n</table>\n</body></html>\n";
+            h << "<tr><th>wall time: " << esc(part) << "</th><td>" << num(s.first) << " s (CPU " << num(s.second) << " s)</td></tr>\n";
+        const auto [wall, cpu] = t_all.seconds();
+        summary.seconds = wall;
+        h << "<tr><th>wall time: whole report</th><td>" << num(wall) << " s (CPU " << num(cpu) << " s)</td></tr>\n</table>\n</body></html>\n";
         io::write_file_checked(tmp / "index.html", h.str());
     }
     folder.commit();

@@ -135,8 +135,6 @@ std::string trigonometry_mismatch(const json& baselines) {
 
 std::vector<SensitivityRow> transcription_sensitivity() {
     const json claims = load_claims();
-    set_model_edit({}, "");
-    const auto base = evaluate_claims(claims, false, /*skip_cycle_families=*/true);
     // The candidates, one row per (ambiguity, source); a candidate may replace several literals.
     std::vector<std::pair<std::string, std::string>> keys;
     std::map<std::pair<std::string, std::string>, std::string> texts;
@@ -147,10 +145,24 @@ std::vector<SensitivityRow> transcription_sensitivity() {
     }
     keys.push_back({"A-22", "D"});
     texts[{"A-22", "D"}] = "-0.0872665";
+    // The model as written (job 0) and each candidate's edit (job k + 1), independent jobs on the
+    // machine's cores, each on one thread with its own edit (the bits of one thread).
+    std::vector<std::vector<ClaimResult>> measured(keys.size() + 1);
+    run_jobs(default_jobs(), measured.size(), [&](std::size_t i) {
+        if (i == 0) {
+            const ScopedModelEdit as_written({}, "");
+            measured[0] = evaluate_claims(claims, false, /*skip_cycle_families=*/true);
+            return;
+        }
+        const auto& key = keys[i - 1];
+        const ScopedModelEdit edit([key](model::ModelVariant& v) { v.use_candidate(key.first, key.second); }, key.first + ":" + key.second);
+        measured[i] = evaluate_claims(claims, /*tolerate_failures=*/true, /*skip_cycle_families=*/true);
+    });
+    const auto& base = measured[0];
     std::vector<SensitivityRow> rows;
-    for (const auto& key : keys) {
-        set_model_edit([key](model::ModelVariant& v) { v.use_candidate(key.first, key.second); }, key.first + ":" + key.second);
-        const auto moved = evaluate_claims(claims, /*tolerate_failures=*/true, /*skip_cycle_families=*/true);
+    for (std::size_t k = 0; k < keys.size(); ++k) {
+        const auto& key = keys[k];
+        const auto& moved = measured[k + 1];
         SensitivityRow row{key.first, key.second, texts[key], 0, 0.0, "", {}};
         for (std::size_t i = 0; i < base.size(); ++i)
             for (std::size_t j = 0; j < base[i].checks.size(); ++j) {
@@ -170,7 +182,6 @@ std::vector<SensitivityRow> transcription_sensitivity() {
             }
         rows.push_back(std::move(row));
     }
-    set_model_edit({}, "");
     return rows;
 }
 

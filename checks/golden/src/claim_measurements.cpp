@@ -10,6 +10,7 @@
 #include "f15/engine/two_parameter.hpp"
 #include "f15/reference/model.hpp"
 #include "f15/golden/thesis_runs.hpp"
+#include "kinds/thesis_cache.hpp"
 
 namespace f15::golden {
 namespace {
@@ -106,13 +107,16 @@ double e5_elevator_at_real(double re) {
     }
     return 0.5 * (lo + hi);
 }
+// Two checks read it: computed once per model edit (kept with the edit's runs).
 std::pair<double, double> e5_max_real_on_branch() {
-    double best = -1e9, at = kNaN;
-    for (double e = -15.7; e <= 15.0 + 1e-9; e += 0.02) {
-        const double re = e5_eigenvalue(nullptr, e).real();
-        if (re > best) { best = re; at = e; }
-    }
-    return {best, at};
+    return thesis_cache<std::pair<double, double>>("claim measurements").get("e5_max_real_on_branch", [] {
+        double best = -1e9, at = kNaN;
+        for (double e = -15.7; e <= 15.0 + 1e-9; e += 0.02) {
+            const double re = e5_eigenvalue(nullptr, e).real();
+            if (re > best) { best = re; at = e; }
+        }
+        return std::make_pair(best, at);
+    });
 }
 const model::ModelVariant& real_literals() {
     static const model::ModelVariant v = model::variant_by_name("mcdonnell_1990_real_literals");
@@ -154,24 +158,15 @@ double low_alpha_hopf_count(const std::string& run) {
 }
 
 // A quantity measured with the Cn-delta-r correction added to whatever model edit is in force,
-// minus the same quantity without it (claim M1). The edit in force is restored afterwards.
+// minus the same quantity without it (claim M1). The edit in force, with its results, is in
+// force again afterwards.
 double change_under_cndr_correction(const std::function<double()>& quantity) {
-    const ModelEdit previous = model_edit();
-    const std::string label = model_edit_label();
     const double base = quantity();
-    set_model_edit([previous](model::ModelVariant& v) {
+    const ScopedModelEdit corrected_edit([previous = model_edit()](model::ModelVariant& v) {
         if (previous) previous(v);
         v.cndr_corrected = true;
-    }, label + "+cndr_corrected");
-    double corrected = kNaN;
-    try {
-        corrected = quantity();
-    } catch (...) {
-        set_model_edit(previous, label);
-        throw;
-    }
-    set_model_edit(previous, label);
-    return corrected - base;
+    }, model_edit_label() + "+cndr_corrected");
+    return quantity() - base;
 }
 
 // On a cycle family: 1 if it has stable orbits within `window` of its Hopf point (the thesis

@@ -54,11 +54,15 @@ int rank(const std::string& status) {
 
 std::vector<ClaimResult> evaluate_claims(const json& claims, bool tolerate_failures, bool skip_cycle_families) {
     const auto& measures = claim_measurements();
-    // The runs the checks read, computed first on the machine's cores (golden/run_kinds.hpp).
-    std::vector<std::string> kinds;
-    for (const auto* k : run_kinds())
-        if (!skip_cycle_families || k->name() != "periodic") kinds.push_back(k->name());
-    compute_thesis_runs(default_jobs(), kinds);
+    // The runs the checks read, computed first on the machine's cores (golden/run_kinds.hpp); on
+    // one thread (a job of run_jobs) each when a check first reads it: the runs no check reads
+    // are not computed.
+    if (const int jobs = default_jobs(); jobs > 1) {
+        std::vector<std::string> kinds;
+        for (const auto* k : run_kinds())
+            if (!skip_cycle_families || k->name() != "periodic") kinds.push_back(k->name());
+        compute_thesis_runs(jobs, kinds);
+    }
     std::vector<ClaimResult> out;
     for (const auto& c : claims.at("claims")) {
         ClaimResult cr;

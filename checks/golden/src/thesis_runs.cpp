@@ -5,12 +5,24 @@
 #include <fstream>
 #include <stdexcept>
 #include <limits>
+#include <mutex>
+#include <utility>
 
 #include "f15/aircraft/equilibrium_problem.hpp"
 #include "f15/golden/run_kinds.hpp"
 #include "f15/io/json_schema.hpp"
+#include "kinds/thesis_cache.hpp"
 
 namespace f15::golden {
+
+// One model edit and the thesis's results computed under it: each kind's cache, by kind name
+// (kinds/thesis_cache.hpp).
+struct ModelEditState {
+    ModelEdit apply;
+    std::string label;
+    std::mutex mutex;
+    std::map<std::string, std::shared_ptr<void>> caches;
+};
 
 namespace {
 std::string& root() {
@@ -18,28 +30,56 @@ std::string& root() {
     return r;
 }
 
-struct Edit {
-    ModelEdit apply;
-    std::string label;
-};
-Edit& edit() {
-    static Edit e;
-    return e;
+// The runs as written: their results kept for the life of the process.
+const std::shared_ptr<ModelEditState>& as_written() {
+    static const auto s = std::make_shared<ModelEditState>();
+    return s;
+}
+// The edit in force on this thread.
+std::shared_ptr<ModelEditState>& in_force() {
+    thread_local std::shared_ptr<ModelEditState> s = as_written();
+    return s;
+}
+std::shared_ptr<ModelEditState> new_edit(ModelEdit apply, std::string label) {
+    if (!apply && label.empty()) return as_written();
+    auto s = std::make_shared<ModelEditState>();
+    s->apply = std::move(apply);
+    s->label = std::move(label);
+    return s;
+}
+void forget(ModelEditState& s) {
+    std::lock_guard<std::mutex> lock(s.mutex);
+    s.caches.clear();
 }
 }  // namespace
 
 void set_repository_root(const std::string& path) {
     root() = path;
-    for (const auto* k : run_kinds()) k->clear();
+    clear_thesis_results();
 }
 const std::string& repository_root() { return root(); }
 
-void set_model_edit(ModelEdit apply, std::string label) {
-    edit() = {std::move(apply), std::move(label)};
-    for (const auto* k : run_kinds()) k->clear();
+void set_model_edit(ModelEdit apply, std::string label) { in_force() = new_edit(std::move(apply), std::move(label)); }
+const std::string& model_edit_label() { return in_force()->label; }
+const ModelEdit& model_edit() { return in_force()->apply; }
+std::shared_ptr<ModelEditState> current_model_edit() { return in_force(); }
+
+ScopedModelEdit::ScopedModelEdit(ModelEdit apply, std::string label) : ScopedModelEdit(new_edit(std::move(apply), std::move(label))) {}
+ScopedModelEdit::ScopedModelEdit(std::shared_ptr<ModelEditState> edit) : previous_(std::exchange(in_force(), std::move(edit))) {}
+ScopedModelEdit::~ScopedModelEdit() { in_force() = std::move(previous_); }
+
+void clear_thesis_results() {
+    forget(*as_written());
+    forget(*in_force());
 }
-const std::string& model_edit_label() { return edit().label; }
-const ModelEdit& model_edit() { return edit().apply; }
+
+std::shared_ptr<void> edit_cache(const std::string& kind, std::shared_ptr<void> (*make)()) {
+    ModelEditState& s = *in_force();
+    std::lock_guard<std::mutex> lock(s.mutex);
+    auto& slot = s.caches[kind];
+    if (!slot) slot = make();
+    return slot;
+}
 
 // golden/schema/*.schema.json, embedded in the build.
 extern const std::string_view kThesisClaimsSchema;

@@ -15,10 +15,8 @@
 namespace f15::golden {
 namespace {
 
-ThesisCache<aircraft::RunResult>& cache() {
-    static ThesisCache<aircraft::RunResult> c;
-    return c;
-}
+// The results of the model edit in force on this thread.
+ThesisCache<aircraft::RunResult>& cache() { return thesis_cache<aircraft::RunResult>("equilibrium"); }
 
 // The kind's outputs of one run into dir (a staging folder), with AUTO-07p's files if asked.
 void write_outputs(const aircraft::RunResult& r, const std::string& name, const std::filesystem::path& dir, bool auto_files) {
@@ -67,7 +65,6 @@ public:
     void compute(const std::string& name) const override { thesis_run(name); }
     void write(const std::string& name, const std::filesystem::path& dir) const override { write_outputs(thesis_run(name), name, dir, true); }
     nlohmann::json baseline(const std::string& name) const override { return equilibrium_baseline(thesis_run(name)); }
-    void clear() const override { cache().clear(); }
     void compare(comparison::Comparison& c, const std::string& run, const nlohmann::json& o, const nlohmann::json& n) const override {
         comparison::compare_equilibria(c, run, o, n);
     }

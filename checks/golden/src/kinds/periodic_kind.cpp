@@ -16,10 +16,8 @@
 namespace f15::golden {
 namespace {
 
-ThesisCache<aircraft::CycleRunResult>& cache() {
-    static ThesisCache<aircraft::CycleRunResult> c;
-    return c;
-}
+// The results of the model edit in force on this thread.
+ThesisCache<aircraft::CycleRunResult>& cache() { return thesis_cache<aircraft::CycleRunResult>("periodic"); }
 
 // The kind's outputs of one run into dir (a staging folder), with AUTO-07p's files if asked.
 void write_outputs(const aircraft::CycleRunResult& r, const std::string& name, const std::filesystem::path& dir, bool auto_files) {
@@ -76,7 +74,6 @@ public:
     void compute(const std::string& name) const override { thesis_cycles(name); }
     void write(const std::string& name, const std::filesystem::path& dir) const override { write_outputs(thesis_cycles(name), name, dir, true); }
     nlohmann::json baseline(const std::string& name) const override { return cycle_baseline(thesis_cycles(name)); }
-    void clear() const override { cache().clear(); }
     void compare(comparison::Comparison& c, const std::string& run, const nlohmann::json& o, const nlohmann::json& n) const override {
         comparison::compare_cycles(c, run, o, n);
     }

@@ -13,10 +13,8 @@
 namespace f15::golden {
 namespace {
 
-ThesisCache<aircraft::SimulationResult>& cache() {
-    static ThesisCache<aircraft::SimulationResult> c;
-    return c;
-}
+// The results of the model edit in force on this thread.
+ThesisCache<aircraft::SimulationResult>& cache() { return thesis_cache<aircraft::SimulationResult>("simulation"); }
 
 class SimulationRun final : public PreparedRun {
 public:
@@ -60,7 +58,6 @@ public:
         aircraft::write_simulation_outputs(thesis_simulation(name), dir);
     }
     nlohmann::json baseline(const std::string& name) const override { return simulation_baseline(thesis_simulation(name)); }
-    void clear() const override { cache().clear(); }
     void compare(comparison::Comparison& c, const std::string& run, const nlohmann::json& o, const nlohmann::json& n) const override {
         comparison::compare_simulation(c, run, o, n);
     }

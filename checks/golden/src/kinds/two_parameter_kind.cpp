@@ -16,10 +16,8 @@
 namespace f15::golden {
 namespace {
 
-ThesisCache<aircraft::CurveRunResult>& cache() {
-    static ThesisCache<aircraft::CurveRunResult> c;
-    return c;
-}
+// The results of the model edit in force on this thread.
+ThesisCache<aircraft::CurveRunResult>& cache() { return thesis_cache<aircraft::CurveRunResult>("two_parameter"); }
 
 // The kind's outputs of one run into dir (a staging folder), with AUTO-07p's files if asked.
 void write_outputs(const aircraft::CurveRunResult& r, const std::string& name, const std::filesystem::path& dir, bool auto_files) {
@@ -71,7 +69,6 @@ public:
     void compute(const std::string& name) const override { thesis_curve(name); }
     void write(const std::string& name, const std::filesystem::path& dir) const override { write_outputs(thesis_curve(name), name, dir, true); }
     nlohmann::json baseline(const std::string& name) const override { return curve_baseline(thesis_curve(name)); }
-    void clear() const override { cache().clear(); }
     void compare(comparison::Comparison& c, const std::string& run, const nlohmann::json& o, const nlohmann::json& n) const override {
         comparison::compare_curves(c, run, o, n);
     }

@@ -136,6 +136,10 @@ struct SensitivityRow {
     std::string largest_move_check;
     std::vector<std::string> status_changes;    // "E4.stable_spin_upper: discrepant -> reproduced"
 };
+// One row per candidate, in the ambiguity table's order, each candidate alone on the model as
+// written (whatever edit is in force on the calling thread). The candidates are independent jobs
+// on default_jobs() threads (run_kinds.hpp: run_jobs), each on one thread with its own model
+// edit, so the rows are those of a one-thread computation, bit for bit.
 std::vector<SensitivityRow> transcription_sensitivity();
 
 }  // namespace f15::golden

@@ -6,7 +6,9 @@
 // and drift and the report go through this table, so a new kind is a file of its own
 // (checks/golden/src/kinds/), its sub-schema in checks/f15/schema/run.schema.json and one line
 // in run_kinds.cpp.
+#include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <nlohmann/json_fwd.hpp>
 #include <string>
@@ -64,7 +66,7 @@ public:
     virtual std::unique_ptr<PreparedRun> prepare(const nlohmann::json& doc, const std::string& source,
                                                  const std::filesystem::path& dir) const = 0;
 
-    // The thesis's run NAME (with the current model edit): the runs it starts from (computed
+    // The thesis's run NAME (with the calling thread's model edit): the runs it starts from (computed
     // first), its result computed into the kind's cache (safe to call for independent runs from
     // several threads; a failure is cached and rethrown), its outputs written from the cache, and
     // what it pins in the baselines.
@@ -72,7 +74,6 @@ public:
     virtual void compute(const std::string& name) const = 0;
     virtual void write(const std::string& name, const std::filesystem::path& dir) const = 0;
     virtual nlohmann::json baseline(const std::string& name) const = 0;
-    virtual void clear() const = 0;  // the cache
 
     // Drift: how the kind's pinned entry of one run compares, old against new (with
     // checks/golden/src/comparison.hpp).
@@ -93,13 +94,26 @@ const RunKind& run_kind(const std::string& name);  // std::logic_error when not 
 // The thesis's runs of a kind (their files' names without .json, sorted).
 std::vector<std::string> thesis_names(const RunKind& kind);
 
-// Computes every thesis run of every kind into the caches, independent runs on up to `threads`
-// threads: a run starts once the runs it starts from are done, each run computes on one thread
-// alone, so every result has the bits a one-thread computation gives (checks/tests: the
-// determinism test). Failures are cached, as when computed one at a time. `kinds`: only the
-// runs of these kinds (and those they start from); empty: all.
+// Computes every thesis run of every kind into the caches (of the calling thread's model edit),
+// independent runs on up to `threads` threads (run_jobs): a run starts once the runs it starts
+// from are done, each run computes on one thread alone, so every result has the bits a
+// one-thread computation gives (checks/tests: the determinism test). Failures are cached, as
+// when computed one at a time. `kinds`: only the runs of these kinds (and those they start
+// from); empty: all.
 void compute_thesis_runs(int threads, const std::vector<std::string>& kinds = {});
-// The threads the report and drift use: F15_JOBS if set (>= 1), else the machine's cores.
+
+// Runs job(0), ..., job(n - 1) on up to `threads` threads, the caller's among them, each job on
+// one thread alone with the caller's model edit in force (thesis_runs.hpp). Job i starts once
+// the jobs needs[i] are done (needs empty or shorter than n: no needs), the first ready job in
+// index order first; so whatever a job computes has the bits of a one-thread run, and results
+// a job stores by its index come out in a fixed order. Inside a job default_jobs() is 1: what it
+// computes stays on its thread. An exception from a job is rethrown once every job has ended
+// (the lowest-numbered job's).
+void run_jobs(int threads, std::size_t n, const std::function<void(std::size_t)>& job,
+              const std::vector<std::vector<std::size_t>>& needs = {});
+
+// The threads the report and drift use: F15_JOBS if set (>= 1), else the machine's cores; 1
+// within a job of run_jobs.
 int default_jobs();
 
 }  // namespace f15::golden

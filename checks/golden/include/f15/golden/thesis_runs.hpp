@@ -3,6 +3,7 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <map>
+#include <memory>
 #include <string>
 
 #include "f15/aircraft/cycle_run.hpp"
@@ -17,13 +18,39 @@ namespace f15::golden {
 void set_repository_root(const std::string& path);
 const std::string& repository_root();
 
-// A model edit applied to every run's and simulation's variant from now on (a drift study:
-// e.g. the cndr_corrected correction, or a literal's rejected candidate); clears the caches.
-// An empty edit restores the runs as written.
+// A model edit applied to every run's and simulation's variant (a drift study: e.g. the
+// cndr_corrected correction, or a literal's rejected candidate). The edit in force is the calling
+// thread's, and each edit has its own cache of the thesis's results, so that threads can study
+// different edits at once: the threads compute_thesis_runs and run_jobs (run_kinds.hpp) start
+// take the caller's edit. set_model_edit puts a new edit in force on this thread from now on,
+// its cache empty; the empty edit ({}, "") restores the runs as written, whose results stay
+// cached for the life of the process (clear_thesis_results). An edit's results go with the edit.
 using ModelEdit = std::function<void(model::ModelVariant&)>;
 void set_model_edit(ModelEdit apply, std::string label);
 const std::string& model_edit_label();
 const ModelEdit& model_edit();
+
+// An edit with its cached results (opaque), to put in force on another thread.
+struct ModelEditState;
+std::shared_ptr<ModelEditState> current_model_edit();
+
+// An edit in force on this thread while the object lives; then the one before again, with its
+// cached results.
+class ScopedModelEdit {
+public:
+    ScopedModelEdit(ModelEdit apply, std::string label);
+    explicit ScopedModelEdit(std::shared_ptr<ModelEditState> edit);
+    ~ScopedModelEdit();
+    ScopedModelEdit(const ScopedModelEdit&) = delete;
+    ScopedModelEdit& operator=(const ScopedModelEdit&) = delete;
+
+private:
+    std::shared_ptr<ModelEditState> previous_;
+};
+
+// Forgets every cached result of the runs as written and of this thread's edit (references to
+// them become invalid): the next use computes them afresh.
+void clear_thesis_results();
 
 // The result of checks/f15/runs/NAME.json (computed on first use, then cached).
 const aircraft::RunResult& thesis_run(const std::string& name);
