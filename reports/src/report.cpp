@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cstdio>
 #include <ctime>
+#include <exception>
+#include <time.h>
 #include <fstream>
 #include <map>
 #include <set>
@@ -39,6 +41,17 @@ struct Lap {
     Clock::time_point wall = Clock::now();
     std::clock_t cpu = std::clock();
     std::pair<double, double> seconds() const { return {since(wall), double(std::clock() - cpu) / CLOCKS_PER_SEC}; }
+};
+// The same for the calling thread alone (a job of run_jobs).
+double thread_cpu() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+struct ThreadLap {
+    Clock::time_point wall = Clock::now();
+    double cpu = thread_cpu();
+    std::pair<double, double> seconds() const { return {since(wall), thread_cpu() - cpu}; }
 };
 
 std::string esc(const std::string& s) {
@@ -136,18 +149,14 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
                                                                 k["overlay"].at("axis"), k.at("thesis"), k.at("tolerance")});
 
         // Every thesis run of every kind, independent runs on the machine's cores (the results are
-        // those of one thread: golden/run_kinds.hpp), then each run's outputs in its kind's folder.
+        // those of one thread: golden/run_kinds.hpp).
         Lap t0;
         const int jobs = golden::default_jobs();
         progress << "[report] computing the thesis's runs on " << jobs << (jobs == 1 ? " thread\n" : " threads\n") << std::flush;
         golden::compute_thesis_runs(jobs);
         part_seconds["thesis runs, computed on " + std::to_string(jobs) + (jobs == 1 ? " thread" : " threads")] = t0.seconds();
-        t0 = Lap{};
-        for (const auto* kind : golden::run_kinds())
-            for (const auto& name : golden::thesis_names(*kind)) kind->write(name, tmp / kind->outputs() / name);
-        part_seconds["run outputs"] = t0.seconds();
 
-        // The figures of each kind (from copies of the cached results).
+        // Copies of the cached results that the figures and the page read.
         t0 = Lap{};
         const auto cycle_names = golden::thesis_cycle_names();
         std::map<std::string, aircraft::CycleRunResult> cycle_results;
@@ -155,24 +164,18 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
         for (const auto& name : cycle_names) {
             const auto& c = cycle_results[name] = golden::thesis_cycles(name);
             cycles_of_run[c.spec.equilibrium_run()].push_back(&c);
-            cycle_figure(c, tmp / "figures" / ("cycles-" + name + ".svg"));
         }
         const auto runs = golden::thesis_run_names();
         std::map<std::string, aircraft::RunResult> run_results;
-        for (const auto& name : runs) {
-            const auto& r = run_results[name] = golden::thesis_run(name);
-            bifurcation_figure(r, overlays[name], cycles_of_run[name], tmp / "figures" / (name + ".svg"));
-        }
+        for (const auto& name : runs) run_results[name] = golden::thesis_run(name);
         const auto sims = golden::thesis_simulation_names();
         std::map<std::string, aircraft::SimulationResult> sim_results;
-        for (const auto& name : sims) history_figure(sim_results[name] = golden::thesis_simulation(name), tmp / "figures" / (name + ".svg"));
-        part_seconds["bifurcation diagrams, cycle families and time histories"] = t0.seconds();
+        for (const auto& name : sims) sim_results[name] = golden::thesis_simulation(name);
+        std::map<std::string, aircraft::CurveRunResult> curve_results;
+        for (const auto& name : golden::thesis_curve_names()) curve_results[name] = golden::thesis_curve(name);
 
         // The region maps: the two-parameter curves, with the one-parameter diagrams' special
         // points and the thesis's values marked.
-        t0 = Lap{};
-        std::map<std::string, aircraft::CurveRunResult> curve_results;
-        for (const auto& name : golden::thesis_curve_names()) curve_results[name] = golden::thesis_curve(name);
         auto thesis_value = [&](const std::string& measure) {
             for (const auto& c : claims.at("claims"))
                 for (const auto& k : c.at("checks"))
@@ -206,8 +209,7 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
             }
             maps.emplace_back(spec.id, std::move(m));
         }
-        for (const auto& [name, m] : maps) region_map_figure(m, tmp / "figures" / (name + ".svg"));
-        part_seconds["region maps"] = t0.seconds();
+        part_seconds["copies of the results, region maps laid out"] = t0.seconds();
 
         // The scorecard.
         t0 = Lap{};
@@ -221,6 +223,94 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
             else if (c.status == "discrepant") ++summary.discrepant;
             else ++summary.pending;
         }
+
+        // Drift against the pinned baselines (an error is the page's "No drift check", and then
+        // there are no variants).
+        t0 = Lap{};
+        json pinned;
+        golden::DriftComparison comparison;
+        std::exception_ptr no_drift;
+        try {
+            pinned = golden::load_baselines();
+            comparison = golden::compare_with_baselines(pinned, golden::compute_baselines(), claims);
+        } catch (...) {
+            no_drift = std::current_exception();
+        }
+        part_seconds["drift"] = t0.seconds();
+
+        // The rest of the computing and drawing, side by side on the machine's cores: each
+        // variant's study (its edit, its runs and claims), the run outputs and the figures of the
+        // runs as written, and the transcription sensitivity's jobs (the model as written and
+        // each candidate). Each job runs on one thread with its own model edit, so everything
+        // has the bits of one thread (golden/run_kinds.hpp: run_jobs); the page is written from
+        // the results afterwards, in its order.
+        struct VariantStudy {
+            std::vector<golden::DriftItem> moved;
+            std::vector<golden::ClaimResult> edited;
+            // The edited model's runs of each thesis figure where something moved, to draw over the baseline's.
+            std::map<std::string, aircraft::RunResult> edited_runs;
+            std::vector<const CompositeSpec*> redrawn;
+            std::exception_ptr error;
+        };
+        std::vector<const model::NamedVariant*> variants;
+        for (const auto& named : model::named_variants())
+            if (named.in_report && !no_drift) variants.push_back(&named);
+        std::vector<VariantStudy> studies(variants.size());
+        auto study_variant = [&](std::size_t i) {
+            VariantStudy& study = studies[i];
+            try {
+                const golden::ScopedModelEdit edit([apply = variants[i]->apply](model::ModelVariant& m) { apply(m); }, variants[i]->name);
+                study.moved = golden::compare_baselines(pinned, golden::compute_baselines(), claims);
+                study.edited = golden::evaluate_claims(claims, true);
+                std::set<std::string> moved_runs;
+                for (const auto& d : study.moved) moved_runs.insert(d.what.substr(0, d.what.find(':')));
+                for (const auto& spec : figure_config.composites) {
+                    if (std::none_of(spec.runs.begin(), spec.runs.end(), [&](const std::string& r) { return moved_runs.count(r) > 0; })) continue;
+                    study.redrawn.push_back(&spec);
+                    for (const auto& run : spec.runs) {
+                        try {
+                            study.edited_runs.emplace(run, golden::thesis_run(run));
+                        } catch (const std::exception&) {
+                            // A run that fails under the edit is listed in the moved table; nothing to draw.
+                        }
+                    }
+                }
+            } catch (...) {
+                study.error = std::current_exception();  // the page says so where the variant's section would be
+            }
+        };
+        auto outputs_and_figures = [&] {
+            for (const auto* kind : golden::run_kinds())
+                for (const auto& name : golden::thesis_names(*kind)) kind->write(name, tmp / kind->outputs() / name);
+            for (const auto& name : cycle_names) cycle_figure(cycle_results.at(name), tmp / "figures" / ("cycles-" + name + ".svg"));
+            for (const auto& name : runs) bifurcation_figure(run_results.at(name), overlays[name], cycles_of_run[name], tmp / "figures" / (name + ".svg"));
+            for (const auto& name : sims) history_figure(sim_results.at(name), tmp / "figures" / (name + ".svg"));
+            for (const auto& [name, m] : maps) region_map_figure(m, tmp / "figures" / (name + ".svg"));
+        };
+        golden::TranscriptionSensitivity sensitivity;
+        // The variants first (the longest jobs), then the figures, then the candidates.
+        const std::size_t figures_job = variants.size(), all_jobs = variants.size() + 1 + sensitivity.jobs();
+        std::vector<std::pair<double, double>> job_seconds(all_jobs);  // each job's wall and CPU time, on its thread
+        t0 = Lap{};
+        progress << "[report] run outputs and figures, variants and transcription sensitivity on " << jobs
+                 << (jobs == 1 ? " thread\n" : " threads\n") << std::flush;
+        golden::run_jobs(jobs, all_jobs, [&](std::size_t i) {
+            const ThreadLap lap;
+            if (i < figures_job) study_variant(i);
+            else if (i == figures_job) outputs_and_figures();
+            else sensitivity.job(i - figures_job - 1);
+            job_seconds[i] = lap.seconds();
+        });
+        part_seconds["outputs, figures, variants and transcription sensitivity, side by side"] = t0.seconds();
+        auto jobs_seconds = [&](std::size_t from, std::size_t to) {
+            std::pair<double, double> sum{0.0, 0.0};
+            for (std::size_t i = from; i < to; ++i) sum.first += job_seconds[i].first, sum.second += job_seconds[i].second;
+            return sum;
+        };
+        part_seconds["of which run outputs and figures (the job's own time)"] = jobs_seconds(figures_job, figures_job + 1);
+        part_seconds["of which variants (the jobs' own time)"] = jobs_seconds(0, figures_job);
+        part_seconds["of which transcription sensitivity (the jobs' own time)"] = jobs_seconds(figures_job + 1, all_jobs);
+        t0 = Lap{};
 
         // The page.
         std::ostringstream h;
@@ -423,13 +513,9 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
             h << "</figcaption></figure></details>\n";
         }
 
-        // Drift against the pinned baselines, the variant comparison, transcription sensitivity.
-        t0 = Lap{};
-        progress << "[report] drift and variants\n" << std::flush;
         h << "<h2 id=\"drift\">Drift against the pinned baselines</h2>\n";
         try {
-            const json pinned = golden::load_baselines();
-            const auto comparison = golden::compare_with_baselines(pinned, golden::compute_baselines(), claims);
+            if (no_drift) std::rethrow_exception(no_drift);
             const auto& items = comparison.moves;
             h << "<p>" << items.size() << " quantities moved against golden/baselines.json (written by <code>f15check bless</code>; "
                  "tolerances calibrated against last-bit noise, docs/drift.md).</p>\n";
@@ -479,46 +565,12 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
                 }
                 h << "</table>\n";
             }
-            part_seconds["drift"] = t0.seconds();
-            t0 = Lap{};
             h << "<h2 id=\"variants\">Variants</h2>\n<p class=\"small\">Each variant's change applied to every run; what moves against the "
                  "pinned baselines (special-point parameters and event times), and which claim checks change.</p>\n";
-            // Each variant's edit, its runs and claims computed as one job (independent jobs on the
-            // machine's cores, each on one thread with its own edit: the bits of one thread), then
-            // the section written in the table's order.
-            struct VariantStudy {
-                std::vector<golden::DriftItem> moved;
-                std::vector<golden::ClaimResult> edited;
-                // The edited model's runs of each thesis figure where something moved, to draw over the baseline's.
-                std::map<std::string, aircraft::RunResult> edited_runs;
-                std::vector<const CompositeSpec*> redrawn;
-            };
-            std::vector<const model::NamedVariant*> variants;
-            for (const auto& named : model::named_variants())
-                if (named.in_report) variants.push_back(&named);
-            std::vector<VariantStudy> studies(variants.size());
-            golden::run_jobs(golden::default_jobs(), variants.size(), [&](std::size_t i) {
-                const golden::ScopedModelEdit edit([apply = variants[i]->apply](model::ModelVariant& m) { apply(m); }, variants[i]->name);
-                VariantStudy& study = studies[i];
-                study.moved = golden::compare_baselines(pinned, golden::compute_baselines(), claims);
-                study.edited = golden::evaluate_claims(claims, true);
-                std::set<std::string> moved_runs;
-                for (const auto& d : study.moved) moved_runs.insert(d.what.substr(0, d.what.find(':')));
-                for (const auto& spec : figure_config.composites) {
-                    if (std::none_of(spec.runs.begin(), spec.runs.end(), [&](const std::string& r) { return moved_runs.count(r) > 0; })) continue;
-                    study.redrawn.push_back(&spec);
-                    for (const auto& run : spec.runs) {
-                        try {
-                            study.edited_runs.emplace(run, golden::thesis_run(run));
-                        } catch (const std::exception&) {
-                            // A run that fails under the edit is listed in the moved table; nothing to draw.
-                        }
-                    }
-                }
-            });
             for (std::size_t vi = 0; vi < variants.size(); ++vi) {
+                if (studies[vi].error) std::rethrow_exception(studies[vi].error);
                 const std::string v = variants[vi]->name;
-                const auto& [moved, edited, edited_runs, redrawn] = studies[vi];
+                const auto& [moved, edited, edited_runs, redrawn, error] = studies[vi];
                 h << "<h3>" << v << "</h3>\n<table><tr><th>moved</th><th>baseline</th><th>" << v << "</th><th>change</th></tr>\n";
                 int shown = 0;
                 for (const auto& d : moved) {
@@ -561,15 +613,12 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
         } catch (const std::runtime_error& e) {
             h << "<p class=\"bad\">No drift check: " << esc(e.what()) << "</p>\n";
         }
-        part_seconds["variants"] = t0.seconds();
-        t0 = Lap{};
-        progress << "[report] transcription sensitivity\n" << std::flush;
         h << "<h2 id=\"sensitivity\">Transcription sensitivity</h2>\n<p class=\"small\">Each numeric rejected candidate of the spec's "
              "ambiguity table (model/spec/MODEL-SPEC.md section 12) put in alone: how many claim checks move, the largest move in units of "
              "its tolerance, and the status changes. It tells which uncertain readings of the listing matter. The checks on cycle families "
              "are left out here (continuing eight families for each of the 23 candidates would cost minutes).</p>\n"
              "<table><tr><th>ambiguity</th><th>source</th><th>literal</th><th>checks moved</th><th>largest move / tolerance</th><th>status changes</th></tr>\n";
-        for (const auto& r : golden::transcription_sensitivity()) {
+        for (const auto& r : sensitivity.rows()) {
             std::string changes;
             for (const auto& c : r.status_changes) changes += esc(c) + "<br>";
             h << "<tr class=\"" << (r.status_changes.empty() ? (r.checks_moved ? "tol" : "ok") : "bad") << "\"><td>" << r.ambiguity << "</td><td>"
@@ -577,7 +626,7 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
               << num(r.largest_move_over_tolerance) << " " << esc(r.largest_move_check) << "</td><td class=\"small\">" << changes << "</td></tr>\n";
         }
         h << "</table>\n";
-        part_seconds["transcription sensitivity"] = t0.seconds();
+        part_seconds["the page and the variants' figures"] = t0.seconds();
 
         h << "<h2 id=\"metadata\">Run metadata</h2>\n<table>\n";
         const std::time_t now = std::time(nullptr);

@@ -133,37 +133,44 @@ std::string trigonometry_mismatch(const json& baselines) {
                                               : std::string(", and these baselines have no calibrated tolerances (bless again)"));
 }
 
-std::vector<SensitivityRow> transcription_sensitivity() {
-    const json claims = load_claims();
+TranscriptionSensitivity::TranscriptionSensitivity() : claims_(load_claims()) {
     // The candidates, one row per (ambiguity, source); a candidate may replace several literals.
-    std::vector<std::pair<std::string, std::string>> keys;
-    std::map<std::pair<std::string, std::string>, std::string> texts;
     for (const auto& c : model::generated::kLiteralCandidates) {
         const auto key = std::make_pair(std::string(c.ambiguity), std::string(c.source));
-        if (!texts.count(key)) keys.push_back(key);
-        texts[key] += (texts[key].empty() ? "" : ", ") + std::string(c.text);
+        if (!texts_.count(key)) keys_.push_back(key);
+        texts_[key] += (texts_[key].empty() ? "" : ", ") + std::string(c.text);
     }
-    keys.push_back({"A-22", "D"});
-    texts[{"A-22", "D"}] = "-0.0872665";
-    // The model as written (job 0) and each candidate's edit (job k + 1), independent jobs on the
-    // machine's cores, each on one thread with its own edit (the bits of one thread).
-    std::vector<std::vector<ClaimResult>> measured(keys.size() + 1);
-    run_jobs(default_jobs(), measured.size(), [&](std::size_t i) {
+    keys_.push_back({"A-22", "D"});
+    texts_[{"A-22", "D"}] = "-0.0872665";
+    measured_.resize(keys_.size() + 1);
+    errors_.resize(measured_.size());
+}
+
+// Job 0: the model as written; job k + 1: candidate k, each with its own edit.
+void TranscriptionSensitivity::job(std::size_t i) {
+    try {
         if (i == 0) {
             const ScopedModelEdit as_written({}, "");
-            measured[0] = evaluate_claims(claims, false, /*skip_cycle_families=*/true);
+            measured_[0] = evaluate_claims(claims_, false, /*skip_cycle_families=*/true);
             return;
         }
-        const auto& key = keys[i - 1];
+        const auto& key = keys_.at(i - 1);
         const ScopedModelEdit edit([key](model::ModelVariant& v) { v.use_candidate(key.first, key.second); }, key.first + ":" + key.second);
-        measured[i] = evaluate_claims(claims, /*tolerate_failures=*/true, /*skip_cycle_families=*/true);
-    });
-    const auto& base = measured[0];
+        measured_[i] = evaluate_claims(claims_, /*tolerate_failures=*/true, /*skip_cycle_families=*/true);
+    } catch (...) {
+        errors_.at(i) = std::current_exception();
+    }
+}
+
+std::vector<SensitivityRow> TranscriptionSensitivity::rows() const {
+    for (const auto& e : errors_)
+        if (e) std::rethrow_exception(e);
+    const auto& base = measured_[0];
     std::vector<SensitivityRow> rows;
-    for (std::size_t k = 0; k < keys.size(); ++k) {
-        const auto& key = keys[k];
-        const auto& moved = measured[k + 1];
-        SensitivityRow row{key.first, key.second, texts[key], 0, 0.0, "", {}};
+    for (std::size_t k = 0; k < keys_.size(); ++k) {
+        const auto& key = keys_[k];
+        const auto& moved = measured_[k + 1];
+        SensitivityRow row{key.first, key.second, texts_.at(key), 0, 0.0, "", {}};
         for (std::size_t i = 0; i < base.size(); ++i)
             for (std::size_t j = 0; j < base[i].checks.size(); ++j) {
                 const auto& a = base[i].checks[j];
@@ -183,6 +190,12 @@ std::vector<SensitivityRow> transcription_sensitivity() {
         rows.push_back(std::move(row));
     }
     return rows;
+}
+
+std::vector<SensitivityRow> transcription_sensitivity() {
+    TranscriptionSensitivity study;
+    run_jobs(default_jobs(), study.jobs(), [&](std::size_t i) { study.job(i); });
+    return study.rows();
 }
 
 }  // namespace f15::golden

@@ -6,9 +6,14 @@
 // simulation. Written only by `f15check bless` from a
 // computed run; `f15check drift` recomputes and says what moved, by how much, and which claims
 // each moved quantity touches.
+#include <exception>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "f15/golden/scorecard.hpp"
 
 namespace f15::aircraft {
 struct RunResult;
@@ -141,5 +146,23 @@ struct SensitivityRow {
 // on default_jobs() threads (run_kinds.hpp: run_jobs), each on one thread with its own model
 // edit, so the rows are those of a one-thread computation, bit for bit.
 std::vector<SensitivityRow> transcription_sensitivity();
+
+// The same study as jobs, to run beside other work (the report): job(i) for every i below jobs(),
+// independent, on any threads (each job on one thread alone: run_jobs), then rows(), which
+// rethrows the error of the lowest-numbered job that failed.
+class TranscriptionSensitivity {
+public:
+    TranscriptionSensitivity();  // reads golden/thesis_claims.json
+    std::size_t jobs() const { return measured_.size(); }
+    void job(std::size_t i);
+    std::vector<SensitivityRow> rows() const;
+
+private:
+    nlohmann::json claims_;
+    std::vector<std::pair<std::string, std::string>> keys_;  // (ambiguity, source), in the table's order
+    std::map<std::pair<std::string, std::string>, std::string> texts_;
+    std::vector<std::vector<ClaimResult>> measured_;  // the model as written, then each candidate
+    std::vector<std::exception_ptr> errors_;
+};
 
 }  // namespace f15::golden
