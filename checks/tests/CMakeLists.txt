@@ -138,5 +138,19 @@ target_compile_definitions(f15_drift_calibration_tests PRIVATE
   F15_DRIFT_CALIBRATION_JSON="${CMAKE_CURRENT_BINARY_DIR}/drift_calibration.json")
 # libmvec's other kernel, chosen once per process: its own process with F15_TRIGONOMETRY=sse4.
 add_test(NAME "libmvec's other kernel (SSE4) moves nothing" COMMAND f15_drift_calibration_tests "[sse4]")
-set_tests_properties("libmvec's other kernel (SSE4) moves nothing" PROPERTIES LABELS drift ENVIRONMENT F15_TRIGONOMETRY=sse4
+set_tests_properties("libmvec's other kernel (SSE4) moves nothing" PROPERTIES LABELS "drift;edits" ENVIRONMENT F15_TRIGONOMETRY=sse4
   SKIP_REGULAR_EXPRESSION "SSE4 kernel SKIPPED")
+
+# The drift tests that compute the thesis's runs again under an edited model (a literal, a fit, a
+# family's coefficients, the other sine kernel) also carry the label `edits`: the same code as the
+# unchanged model's runs, on other numbers. The sanitizer build of .ci/run leaves them out (under
+# AddressSanitizer they took about 40 times their Release time, most of that stage's wall time).
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${CMAKE_CURRENT_BINARY_DIR}/edits_label.cmake")
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/edits_label.cmake"
+  "foreach(t \"the Cn-delta-r correction moves the rudder runs and nothing else\"\n"
+  "          \"the old Cmq fit touches every claim read from a run with pitch rate\"\n"
+  "          \"a literal's rejected candidate moves the claims it should\"\n"
+  "          \"last-bit literal noise with seeds other than bless's moves nothing\"\n"
+  "          \"an edit of substance to each coefficient family moves exactly what is sensitive to it\")\n"
+  "  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"drift;edits\")\n"
+  "endforeach()\n")
