@@ -84,9 +84,11 @@ double table_one_yaw_rate() { return spin_at(-19.14)[model::kYawRate]; }
 // at another elevator (E5's alternative readings).
 std::complex<double> e5_eigenvalue(const model::ModelVariant* v, double elevator = 0.0) {
     const auto u = spin_at(elevator, v);
-    const model::FastModel m(v ? *v : model::ModelVariant{});
+    // The model the equilibrium was solved in: the run's variant (with the model edit in force).
+    const auto& run = thesis_run("spin_elevator");
+    const model::FastModel m(v ? *v : run.spec.variant);
     model::Jacobians jac;
-    model::ParamVector p = thesis_run("spin_elevator").start_params;
+    model::ParamVector p = run.start_params;
     p[model::kElevatorDeg] = elevator;
     m.rhs_and_jacobians(u, p, jac);
     const auto ev = engine::stability_of(jac.states).eigenvalues;
