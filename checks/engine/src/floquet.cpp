@@ -95,15 +95,19 @@ CycleStability cycle_stability(const Matrix& monodromy) {
         const double d = std::abs(c.multipliers[i] - 1.0);
         if (d < c.trivial_error) { c.trivial_error = d; c.trivial = i; }
     }
+    int complex_outside = 0;  // nontrivial complex multipliers outside the circle
     for (int i = 0; i < static_cast<int>(c.multipliers.size()); ++i) {
         if (i == c.trivial) continue;
         const auto& mu = c.multipliers[i];
         if (std::abs(mu) > 1.0) {
             ++c.unstable;
-            if (mu.imag() != 0.0) ++c.complex_outside;
+            if (mu.imag() != 0.0) ++complex_outside;
         }
         if (mu.imag() == 0.0 && mu.real() < -1.0) ++c.real_below_minus_one;
     }
+    // A complex trivial multiplier's partner has its modulus: counted above when outside.
+    const bool partner_outside = c.trivial >= 0 && c.multipliers[c.trivial].imag() != 0.0 && std::abs(c.multipliers[c.trivial]) > 1.0;
+    c.complex_pairs_outside = (complex_outside - (partner_outside ? 1 : 0)) / 2;
     return c;
 }
 

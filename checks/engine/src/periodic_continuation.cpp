@@ -423,21 +423,12 @@ private:
         return sp;
     }
 
-    // Complex conjugate pairs of nontrivial multipliers outside the unit circle. Near a fold the
-    // trivial multiplier and the one passing +1 meet and leave the real axis as a pair; the
-    // trivial one's partner is no pair of its own.
-    static int complex_pairs_outside(const CyclePoint& e) {
-        const auto& mu = e.stab.multipliers;
-        const bool trivial_complex = e.stab.trivial >= 0 && mu[e.stab.trivial].imag() != 0.0;
-        const int partner_outside = trivial_complex && std::abs(mu[e.stab.trivial]) > 1.0 ? 1 : 0;
-        return (e.stab.complex_outside - partner_outside) / 2;
-    }
     // A torus bifurcation may lie between A and B: the pairs outside the unit circle differ and so
     // does the number of multipliers outside it. Where only the pairs differ, two real
     // multipliers outside the circle met and left the real axis (or the reverse): no multiplier
     // crossed the circle there.
     static bool torus_possible(const CyclePoint& A, const CyclePoint& B) {
-        return complex_pairs_outside(A) != complex_pairs_outside(B) && A.stab.unstable != B.stab.unstable;
+        return A.stab.complex_pairs_outside != B.stab.complex_pairs_outside && A.stab.unstable != B.stab.unstable;
     }
 
     static int real_nontrivial(const CyclePoint& e) {

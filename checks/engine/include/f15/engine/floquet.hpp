@@ -37,7 +37,10 @@ struct CycleStability {
     double trivial_error = 0.0;
     int unstable = 0;               // nontrivial multipliers with |mu| > 1
     int real_below_minus_one = 0;   // nontrivial real multipliers < -1 (changes at a PD)
-    int complex_outside = 0;        // nontrivial complex multipliers outside the unit circle (TR)
+    // Complex conjugate pairs of nontrivial multipliers outside the unit circle (TR). Near a fold
+    // the trivial multiplier and the one passing +1 meet and leave the real axis as a pair: the
+    // trivial one's partner is no pair of its own and is not counted here.
+    int complex_pairs_outside = 0;
     bool stable() const { return unstable == 0; }
 };
 
