@@ -506,3 +506,63 @@ TEST_CASE("cycle families reuse factorisations: chord steps from the last orbit'
         for (int c = 0; c < o.profile.nodes.cols(); ++c) worst = std::max(worst, std::abs(o.profile.nodes.col(c).norm() - std::sqrt(o.lambda)));
     CHECK(worst <= 1e-6);
 }
+
+namespace {
+// The fold-of-cycles problem's family from its Hopf point at l = 0 to the bound l = 0.1, past
+// the fold at l = -1/4 (NTST 20 on the uniform mesh the exact cycles keep).
+engine::CycleFamily folded_cycles(double ds_max, bool rescue, double ds_grow = 1.3) {
+    const auto p = cycle_fold_problem();
+    CycleSettings s;
+    s.ntst = 20;
+    s.lambda_min = -1.0;
+    s.lambda_max = 0.1;
+    s.ds = 0.05;
+    s.ds_max = ds_max;
+    s.rescue_turned_steps = rescue;
+    s.ds_grow = ds_grow;
+    s.adapt_every = 1000;
+    engine::HopfStart h;
+    h.u = Vector::Zero(2);
+    h.omega = 1.0;
+    h.lambda = 0.0;
+    h.lyapunov1 = engine::first_lyapunov_coefficient(p, h.u, 0.0, 1.0);
+    return engine::continue_cycles_from_hopf(p, h, s);
+}
+}  // namespace
+
+TEST_CASE("a fold of cycles at its closed-form location, from the Hermite estimate in few orbits", "[engine][cycles]") {
+    const auto fam = folded_cycles(0.2, true);
+    const auto* lpc = cycle_point(fam, engine::CyclePointType::LPC);
+    REQUIRE(lpc);
+    REQUIRE(fam.stop_reason == "parameter bound reached");
+    std::cout.precision(12);
+    std::cout << "fold of cycles: LPC at " << lpc->orbit.lambda << ", period " << lpc->orbit.period << "; " << fam.orbits.size()
+              << " orbits, " << fam.corrected_orbits << " corrected\n";
+    // The exact fold: l = -1/4 on the circle r2 = 1/2 of period 2 pi (measured: -0.249999999363,
+    // within the location tolerance 1e-7 of cycles beside the discretisation error, 1e-11 here).
+    CHECK(std::abs(lpc->orbit.lambda + 0.25) <= 1e-7);
+    CHECK(std::abs(lpc->orbit.profile.nodes.col(0).squaredNorm() - 0.5) <= 1e-3);
+    CHECK(std::abs(lpc->orbit.period - kTwoPi) <= 1e-8);
+    // Measured: 14 orbits, 21 corrected (the start and its remeshed orbit, the fold, the end on
+    // the bound); 22 with the secant of d lambda/ds alone from the fold's bracket.
+    CHECK(fam.corrected_orbits - static_cast<int>(fam.orbits.size()) <= 7);
+}
+
+TEST_CASE("a step the tangent rule turns down is taken as two half steps where they keep it", "[engine][cycles]") {
+    // Long steps (doubled after every fast one, up to 1) round the fold of cycles: with the
+    // rescue, the turned step's far end is kept where the half steps to it each turn the tangent
+    // less than the rule allows; without it the step is halved and computed again. Both trace
+    // the same family. Measured: 11 orbits, 17 corrected with the rescue, 20 without.
+    const auto with = folded_cycles(1.0, true, 2.0), without = folded_cycles(1.0, false, 2.0);
+    std::cout << "turned steps: " << with.orbits.size() << " orbits, " << with.corrected_orbits << " corrected with the rescue; "
+              << without.orbits.size() << " orbits, " << without.corrected_orbits << " corrected without\n";
+    for (const auto* f : {&with, &without}) {
+        REQUIRE(f->stop_reason == "parameter bound reached");
+        const auto* lpc = cycle_point(*f, engine::CyclePointType::LPC);
+        REQUIRE(lpc);
+        CHECK(std::abs(lpc->orbit.lambda + 0.25) <= 1e-7);
+        for (const auto& o : f->orbits)  // every orbit on the family: r2 (1 - r2) = -l
+            CHECK(std::abs(o.profile.nodes.col(0).squaredNorm() * (1.0 - o.profile.nodes.col(0).squaredNorm()) + o.lambda) <= 1e-6);
+    }
+    CHECK(with.corrected_orbits - static_cast<int>(with.orbits.size()) < without.corrected_orbits - static_cast<int>(without.orbits.size()));
+}

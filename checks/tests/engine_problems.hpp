@@ -90,6 +90,22 @@ inline auto hopf_problem(double sigma, double omega = 1.0) {
     });
 }
 
+// A fold of cycles: x' = x g - y, y' = x + y g with g = l + r2 - r2^2 (r2 = x^2 + y^2), the
+// Bautin normal form's truncation at l1 = 1 > 0. Its subcritical Hopf point at l = 0 sends cycles
+// of radius sqrt(r2), r2 (1 - r2) = -l, period 2 pi, into l < 0; they fold at r2 = 1/2, l = -1/4,
+// and return to l = 0 at r2 = 1. The nontrivial multiplier is exp(4 pi r2 (1 - 2 r2)).
+inline auto cycle_fold_problem() {
+    return make_problem(2, [](const Vector& u, double l, Vector& f, Matrix& fu, Vector& fl) {
+        const double x = u[0], y = u[1], r2 = x * x + y * y, g = l + r2 - r2 * r2, dg = 1.0 - 2.0 * r2;  // dg/dr2
+        f.resize(2);
+        f << x * g - y, x + y * g;
+        fu.resize(2, 2);
+        fu << g + 2.0 * x * x * dg, -1.0 + 2.0 * x * y * dg, 1.0 + 2.0 * x * y * dg, g + 2.0 * y * y * dg;
+        fl.resize(2);
+        fl << x, y;
+    });
+}
+
 // The A -> B reaction in a CSTR (Uppal, Ray and Poore 1974; AUTO-07p demo 'ab'):
 //   x1' = -x1 + D (1 - x1) exp(x2),  x2' = -x2 + D B (1 - x1) exp(x2) - beta x2,
 // continued in the Damkoehler number D. On equilibria x2 = B x1/(1 + beta) and

@@ -408,12 +408,20 @@ private:
     double location_tolerance(double error) const {
         return std::clamp(1e-2 * error, s_.locate_tolerance, std::max(s_.locate_tolerance, kLocateToleranceMax));
     }
-    // The driver's location with that tolerance (and 1e2 times it in arclength, as the settings').
+    // The location's tolerance in arclength: a tenth of the drift check's floor on an orbit's
+    // shape (period, extremes: 1e-3 relative), the tenfold margin the parameter keeps. It does
+    // not shrink with the parameter's tolerance: at a fold the parameter is second order in the
+    // arclength, and 1e2 times a 1e-7 parameter tolerance cost an orbit more at about half the
+    // folds for an orbit's shape ten times finer than anything compares it.
+    static constexpr double kLocateArclength = 1e-4;
+    // The driver's location with that tolerance; first: an estimate of the zero to try first.
     template <class Psi>
-    CyclePoint locate_to(const CyclePoint& A, const CyclePoint& B, double h, double tol, const Psi& psi) {
+    CyclePoint locate_to(const CyclePoint& A, const CyclePoint& B, double h, double tol, const Psi& psi,
+                         double first = std::numeric_limits<double>::quiet_NaN()) {
         ContinuationSettings ls = s_;
         ls.locate_tolerance = tol;
-        return D(*this, ls).locate(A, B, h, psi);
+        ls.locate_step_factor = kLocateArclength / tol;
+        return D(*this, ls).locate(A, B, h, psi, first);
     }
     CycleSpecialPoint located(CyclePointType type, const CyclePoint& e, const CyclePoint& A, const CyclePoint& B, double tol,
                               double error) const {
@@ -510,6 +518,24 @@ private:
         return located(CyclePointType::BPC, br.far, A, B, tol, err);
     }
 
+    // The fold's first estimate in a step A -> B (length h along A's tangent, d lambda/ds of
+    // opposite signs at its ends): the extremum of the cubic Hermite interpolant of lambda(c),
+    // c the distance along A's tangent, from the ends' parameters and their rates d lambda/dc
+    // (t_lambda / <t, t_A>). It uses the parameters the secant of d lambda/ds ignores; measured
+    // on the 13 families, it saves about one orbit a fold. Its derivative, a quadratic, has
+    // one zero in (0, h) (its values at the ends have opposite signs), found by bisection.
+    double fold_estimate(const CyclePoint& A, const CyclePoint& B, double h) const {
+        const double m0 = A.t[iL()], m1 = B.t[iL()] / inner(B.t, A.t), dy = (A.x[iL()] - B.x[iL()]) / h;
+        // d lambda/dc at u = c/h: q2 u^2 + q1 u + m0, which is m0 at u = 0 and m1 at u = 1.
+        const double q2 = 6.0 * dy + 3.0 * m0 + 3.0 * m1, q1 = -6.0 * dy - 4.0 * m0 - 2.0 * m1;
+        double lo = 0.0, hi = 1.0;
+        for (int i = 0; i < 60; ++i) {
+            const double u = 0.5 * (lo + hi);
+            (((q2 * u + q1) * u + m0 > 0.0) == (m0 > 0.0) ? lo : hi) = u;
+        }
+        return 0.5 * (lo + hi) * h;
+    }
+
     void scan_step(const D& d, const CyclePoint& A, const CyclePoint& B, double h, int depth = 0) {
         // When a complex pair turns real (or back) inside a step that also has a PD or TR, the
         // test functions are not continuous across it: split the step until the two are apart.
@@ -524,7 +550,7 @@ private:
         }
         if ((A.t[iL()] > 0) != (B.t[iL()] > 0)) {
             const double err = parameter_error(A, B, one_test(A), one_test(B)), tol = location_tolerance(err);
-            const CyclePoint e = locate_to(A, B, h, tol, [this](const CyclePoint& q) { return q.t[iL()]; });
+            const CyclePoint e = locate_to(A, B, h, tol, [this](const CyclePoint& q) { return q.t[iL()]; }, fold_estimate(A, B, h));
             // Through a Hopf point the amplitude changes sign and lambda ~ amplitude^2 turns: the
             // family has returned to an equilibrium there. That is its end, not a fold of cycles.
             if (orbit_size(profile_of(e.x), cs_) < 0.5 * size0_) {

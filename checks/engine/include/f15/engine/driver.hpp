@@ -80,44 +80,62 @@ public:
         p_.accept(a);
         const Point start = a;
         double ds = s_.ds;
+        // The far end of a step the tangent rule turned down but its midpoint rescued: taken next,
+        // from the midpoint (rescue_turned_steps).
+        std::optional<Point> far_end;
         while (true) {
             if (p_.accepted() >= s_.max_points) {
                 p_.end(a, "point budget of " + std::to_string(s_.max_points) + " " + P::kPointNoun + " reached", false);
                 return;
             }
             int iterations = 0;
-            std::optional<Point> b = p_.step(a, ds, &iterations);
-            const bool turned = b && p_.inner(b->t, a.t) < s_.min_tangent_cosine && !p_.tangent_may_jump(a, *b, ds);
-            if (!b || turned) {
-                ds *= 0.5;
-                if (ds < s_.ds_min) {
-                    std::ostringstream os;
-                    os.precision(10);
-                    os << "the corrector failed with the step size below its minimum " << s_.ds_min << p_.where(a);
-                    p_.end(a, os.str(), true);
-                    return;
+            double h = ds;  // the step's length along a's tangent
+            const bool rescued_end = far_end.has_value();
+            std::optional<Point> b;
+            if (rescued_end) {
+                b = std::move(far_end);
+                far_end.reset();
+                h = p_.inner(b->x - a.x, a.t);
+            } else {
+                b = p_.step(a, ds, &iterations);
+                bool turned = b && !tangent_kept(a, *b, ds);
+                if (turned && s_.rescue_turned_steps) {
+                    const Point turned_end = std::move(*b);
+                    far_end = rescue(a, turned_end, ds, b, iterations);
+                    ds *= 0.5, h = ds;  // where the midpoint failed or turned too, the halving below goes on from it
+                    if (b) turned = false;
                 }
-                continue;
+                if (!b || turned) {
+                    ds *= 0.5;
+                    if (ds < s_.ds_min) {
+                        std::ostringstream os;
+                        os.precision(10);
+                        os << "the corrector failed with the step size below its minimum " << s_.ds_min << p_.where(a);
+                        p_.end(a, os.str(), true);
+                        return;
+                    }
+                    continue;
+                }
+                p_.stepped(iterations);
             }
-            p_.stepped(iterations);
             if (const auto why = p_.outside_domain(*b)) {
                 Point inside = a;
-                const double h = edge_of_domain(a, ds, inside);
-                if (p_.scan(*this, a, inside, h)) return;
+                const double e = edge_of_domain(a, h, inside);
+                if (p_.scan(*this, a, inside, e)) return;
                 p_.accept(inside);
                 p_.end(inside, std::string(P::kDomainNote) + *why, false);
                 return;
             }
             if (const auto bound = p_.crossed_bound(*b)) {
-                Point e = locate(a, *b, ds, [&](const Point& q) { return q.x[bound->index] - bound->value; });
+                Point e = locate(a, *b, h, [&](const Point& q) { return q.x[bound->index] - bound->value; });
                 if (p_.scan(*this, a, e, p_.inner(e.x - a.x, a.t))) return;
                 p_.accept(e);
                 p_.end(e, bound->note, false);
                 return;
             }
-            if (p_.scan(*this, a, *b, ds)) return;
+            if (p_.scan(*this, a, *b, h)) return;
             p_.accept(*b);
-            if (const auto why = p_.stop_after(a, *b, ds)) {
+            if (const auto why = p_.stop_after(a, *b, h)) {
                 p_.end(*b, *why, false);
                 return;
             }
@@ -128,8 +146,10 @@ public:
                 return;
             }
             a = std::move(*b);
-            if (iterations <= s_.fast_iterations) ds = std::min(ds * s_.ds_grow, s_.ds_max);
-            p_.after_step(a);
+            if (!far_end && !rescued_end && iterations <= s_.fast_iterations) ds = std::min(ds * s_.ds_grow, s_.ds_max);
+            // The far end is on the mesh the midpoint was computed on: the problem's after-step
+            // work (a new mesh) waits until it is taken.
+            if (!far_end) p_.after_step(a);
         }
     }
 
@@ -148,8 +168,10 @@ public:
     // that secant puts the zero within the tolerances of it (zero_next_to): the secant's slope
     // is right to first order, and the zero's distance from a point where |psi| is that small
     // is known better than a bracket would know it.
+    // first: the problem's own estimate of the zero, tried first where it lies inside (0, h).
     template <class Psi>
-    Point locate(const Point& base, const Point& end, double h, const Psi& psi) const {
+    Point locate(const Point& base, const Point& end, double h, const Psi& psi,
+                 double first = std::numeric_limits<double>::quiet_NaN()) const {
         double a = 0.0, b = h, fa = psi(base), fb = psi(end);
         Point ea = base, eb = end;
         int side = 0;  // which end moved last: the other end's psi is halved when the same end moves twice
@@ -171,6 +193,7 @@ public:
             const bool bisect_now = (s_.locate_bisect_every > 0 && it % s_.locate_bisect_every == s_.locate_bisect_every - 1) ||
                                     (s_.locate_secant && slow >= 2);
             if (bisect_now) slow = 0;
+            if (it == 0 && first > a && first < b) c = first;
             if (!(c > a && c < b) || bisect_now) c = 0.5 * (a + b);  // also catches a NaN or infinite c
             auto ec = point_at(base, c);
             bool illinois = true;
@@ -234,6 +257,30 @@ public:
 private:
     P& p_;
     const ContinuationSettings& s_;
+
+    // The tangent rule: the step a -> b (length ds) did not turn the tangent too far.
+    bool tangent_kept(const Point& a, const Point& b, double ds) const {
+        return !(p_.inner(b.t, a.t) < s_.min_tangent_cosine) || p_.tangent_may_jump(a, b, ds);
+    }
+
+    // A step a -> b (length ds) turned the tangent too far: the point m halfway is corrected, the
+    // step the halving would take next. Where the two half steps a -> m -> b each keep the
+    // tangent rule and b lies ahead of m, the step is taken as those two (b was corrected from
+    // a's predictor and is a point of the curve as much as m is): returns b, m in `mid` with
+    // its iterations. Where only a -> m keeps it, m is the step (nothing returned, m in `mid`);
+    // otherwise `mid` is left empty.
+    std::optional<Point> rescue(const Point& a, const Point& b, double ds, std::optional<Point>& mid, int& iterations) const {
+        int it = 0;
+        mid = p_.step(a, 0.5 * ds, &it);
+        if (!mid || !tangent_kept(a, *mid, 0.5 * ds)) {
+            mid.reset();
+            return std::nullopt;
+        }
+        const bool both = tangent_kept(*mid, b, 0.5 * ds) && p_.inner(b.x - mid->x, mid->t) > 0.0;
+        if (both) p_.stepped(iterations);  // b's own corrector
+        iterations = it;
+        return both ? std::optional<Point>(b) : std::nullopt;
+    }
 
     bool narrow(const Point& ea, const Point& eb, double a, double b) const {
         if (p_.parameter_distance(ea, eb) > s_.locate_tolerance) return false;

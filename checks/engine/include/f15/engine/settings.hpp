@@ -24,6 +24,9 @@ struct ContinuationSettings {
     // The tangent rule: a step that turned the tangent to a cosine below this (about 25 deg) may
     // have jumped branches and is halved.
     double min_tangent_cosine = 0.9;
+    // A step the tangent rule turns down is first tried as two half steps through its corrected
+    // midpoint (driver.hpp: rescue); only where those do not keep the rule is it halved.
+    bool rescue_turned_steps = false;
 
     // The corrector.
     int newton_max_iterations = 10;
