@@ -662,7 +662,9 @@ def main():
         if check:
             if not path.exists() or path.read_text() != text:
                 stale.append(str(path.relative_to(ROOT)))
-        else:
+        elif not path.exists() or path.read_text() != text:
+            # Only what changed is written: an unchanged file keeps its time stamp, and the
+            # build does not recompile what includes it.
             path.parent.mkdir(parents=True, exist_ok=True)
             path.write_text(text)
     if stale:

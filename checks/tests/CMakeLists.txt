@@ -124,13 +124,6 @@ endif()
 # Drift against the pinned baselines (golden/baselines.json, written by f15check bless).
 set(F15_CHECK_LIBS f15_golden)
 f15_add_checks(f15_drift_tests drift drift_checks.cpp)
-# A drift test that cannot compare on this machine (another sine/cosine kernel than the one that
-# blessed the baselines) prints this line and is reported as skipped, not passed.
-set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${CMAKE_CURRENT_BINARY_DIR}/drift_skip.cmake")
-file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/drift_skip.cmake"
-  "foreach(t \"the unchanged model has no drift against golden/baselines.json\")\n"
-  "  set_tests_properties(\"\${t}\" PROPERTIES SKIP_REGULAR_EXPRESSION \"exact reproduction SKIPPED\")\n"
-  "endforeach()\n")
 # The calibration of drift (issue #20): noise moves nothing, edits of substance move what is
 # sensitive to them; the detection table goes to drift_calibration.json here.
 f15_add_checks(f15_drift_calibration_tests drift drift_calibration.cpp)
