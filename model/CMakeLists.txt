@@ -1,6 +1,8 @@
 # The fast form (double, Horner, exact Jacobian) and the model's domain checks.
 add_library(f15_model STATIC
   src/fast_model.cpp
+  src/evaluation_record.cpp
+  src/edit_region.cpp
   src/alpha_polynomials.cpp
   src/generated_families.cpp
   src/pitch_damping_new.cpp

@@ -21,7 +21,8 @@ f15_add_checks(f15_crosscheck_tests crosscheck
   crosscheck_physics.cpp
   crosscheck_spec_values.cpp
   crosscheck_generated.cpp
-  crosscheck_sin_cos_batch.cpp)
+  crosscheck_sin_cos_batch.cpp
+  crosscheck_edit_region.cpp)
 target_compile_definitions(f15_crosscheck_tests PRIVATE F15_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # The cross-checks call the fast form's generated families directly (model/src is private).
 target_include_directories(f15_crosscheck_tests PRIVATE ${CMAKE_SOURCE_DIR}/model/src)

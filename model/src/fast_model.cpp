@@ -634,6 +634,17 @@ FastModel::FastModel(ModelVariant variant) : variant_(std::move(variant)) {
 
 namespace {
 
+// Every evaluation counts in the calling thread's record (evaluation_record.hpp), in each path.
+static_assert(EvaluationRecord::kFits == 2 && static_cast<int>(PitchDampingFit::mcdonnell_new) == 0 &&
+              static_cast<int>(PitchDampingFit::baumann_old) == 1);
+// Returns U[kAlphaDeg], read once for the record and for RAL: the record's stores might alias U,
+// so a second read would load it again (one instruction more an evaluation).
+F15_INLINE double note(const ModelVariant& var, const double* U) {
+    const double alpha_deg = U[kAlphaDeg];
+    detail::note_evaluation(alpha_deg, static_cast<int>(var.cmq));
+    return alpha_deg;
+}
+
 // The right-hand side after the alpha batch and the trigonometry, for both paths.
 const ModelTables& tables(const std::shared_ptr<const AlphaPolynomials>& p) {
     return static_cast<const ModelTables&>(*p);
@@ -654,8 +665,9 @@ F15_INLINE StateVector rhs_rest(const ModelVariant& var, const ModelTables& tabl
 __attribute__((target("avx2"))) StateVector rhs_avx2(const ModelVariant& var, const double* E,
                                                      const ModelTables& alpha, const double* U, const double* PAR,
                                                      Coefficients* coefficients) {
+    const double alpha_deg = note(var, U);
     alignas(64) double H[AlphaPolynomials::kValues];
-    alpha.evaluate(U[kAlphaDeg] / DEGRAD, H);  // first, as in the baseline path
+    alpha.evaluate(alpha_deg / DEGRAD, H);  // first, as in the baseline path
     const Trig tr = trig_avx2(U, PAR);
     return rhs_rest(var, alpha, E, H, U, PAR, tr, coefficients);
 }
@@ -668,8 +680,9 @@ const bool kAvx2Path = detail::avx2_trigonometry();
 // evaluation against the other order). RAL as aero_coeff forms it.
 [[gnu::noinline]] StateVector rhs_baseline(const ModelVariant& var, const double* E, const ModelTables& alpha,
                                            const double* U, const double* PAR, Coefficients* coefficients) {
+    const double alpha_deg = note(var, U);
     alignas(64) double H[AlphaPolynomials::kValues];
-    alpha.evaluate(U[kAlphaDeg] / DEGRAD, H);
+    alpha.evaluate(alpha_deg / DEGRAD, H);
     const Trig tr = trig(U, PAR);
     return rhs_rest(var, alpha, E, H, U, PAR, tr, coefficients);
 }
@@ -702,8 +715,9 @@ __attribute__((target("avx2"))) StateVector jacobians_avx2(const ModelVariant& v
                                                            const AlphaPolynomials& alpha, const double* U,
                                                            const double* PAR, Jacobians& jac,
                                                            Coefficients* coefficients) {
+    const double alpha_deg = note(var, U);
     alignas(64) double H[AlphaPolynomials::kValues], DH[AlphaPolynomials::kValues];
-    alpha.evaluate_with_slopes(U[kAlphaDeg] / DEGRAD, H, DH);  // first, as in rhs
+    alpha.evaluate_with_slopes(alpha_deg / DEGRAD, H, DH);  // first, as in rhs
     const Trig tr = trig_avx2(U, PAR);
     return jacobians_rest(var, E, H, DH, U, PAR, tr, jac, coefficients);
 }
@@ -712,8 +726,9 @@ __attribute__((target("avx2"))) StateVector jacobians_avx2(const ModelVariant& v
 [[gnu::noinline]] StateVector jacobians_baseline(const ModelVariant& var, const double* E, const AlphaPolynomials& alpha,
                                                  const double* U, const double* PAR, Jacobians& jac,
                                                  Coefficients* coefficients) {
+    const double alpha_deg = note(var, U);
     alignas(64) double H[AlphaPolynomials::kValues], DH[AlphaPolynomials::kValues];
-    alpha.evaluate_with_slopes(U[kAlphaDeg] / DEGRAD, H, DH);  // first, as in rhs
+    alpha.evaluate_with_slopes(alpha_deg / DEGRAD, H, DH);  // first, as in rhs
     const Trig tr = trig(U, PAR);
     return jacobians_rest(var, E, H, DH, U, PAR, tr, jac, coefficients);
 }

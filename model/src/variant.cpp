@@ -1,6 +1,8 @@
 #include "f15/model/variant.hpp"
 
+#include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <stdexcept>
 
 namespace f15::model {
@@ -53,6 +55,19 @@ void ModelVariant::round_literals_to_single() {
             *v = static_cast<float>(*v);
         }
     }
+}
+
+bool same_variant(const ModelVariant& a, const ModelVariant& b) {
+    auto same_bits = [](const auto& x, const auto& y) { return std::memcmp(&x, &y, sizeof(x)) == 0; };
+    if (a.name != b.name || a.cmq != b.cmq || a.thrust != b.thrust || a.cndr_corrected != b.cndr_corrected) return false;
+    for (std::size_t i = 0; i < a.literals.size(); ++i)  // element by element: long double has padding bytes
+        if (!(a.literals[i] == b.literals[i] && std::signbit(a.literals[i]) == std::signbit(b.literals[i]))) return false;
+    if (!same_bits(a.cyrb, b.cyrb) || !same_bits(a.cnrb, b.cnrb) || a.overrides.size() != b.overrides.size()) return false;
+    for (std::size_t i = 0; i < a.overrides.size(); ++i)
+        if (a.overrides[i].ambiguity != b.overrides[i].ambiguity || a.overrides[i].source != b.overrides[i].source ||
+            a.overrides[i].text != b.overrides[i].text)
+            return false;
+    return true;
 }
 
 namespace {

@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "f15/model/evaluation_record.hpp"
 #include "f15/model/types.hpp"
 #include "f15/model/variant.hpp"
 
@@ -26,7 +27,8 @@ public:
     const std::array<double, generated::kExpandedCount>& expanded_literals() const { return expanded_; }
 
     // F(U, PAR) in the listing's units. Inputs are not validated here (see domain.hpp): the
-    // analysis calls this in its inner loops on states it has already checked.
+    // analysis calls this in its inner loops on states it has already checked. Every call, this
+    // and rhs_and_jacobians, counts in the calling thread's EvaluationRecord.
     StateVector rhs(const StateVector& u, const ParamVector& p, Coefficients* coefficients = nullptr) const;
 
     // F and its exact Jacobians in one pass (forward mode over the assembly, analytic partials of

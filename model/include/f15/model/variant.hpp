@@ -52,6 +52,10 @@ struct ModelVariant {
     void round_literals_to_single();
 };
 
+// Every field equal, the floating ones bit for bit: the same model, named alike (an edit that
+// leaves a run's variant so changes nothing the run computes).
+bool same_variant(const ModelVariant& a, const ModelVariant& b);
+
 // A named variant: its change to the default model (mcdonnell_1990). The table in variant.cpp is
 // the one list of them; help texts, error messages and the report read it.
 struct NamedVariant {
