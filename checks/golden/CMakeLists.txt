@@ -1,6 +1,6 @@
 # Golden data handling: the thesis's runs executed on demand, the measurement of every claim
 # check, and the scorecard (used by the golden tests and by the validation report).
-add_library(f15_golden STATIC src/thesis_runs.cpp src/claim_measurements.cpp src/scorecard.cpp src/baselines.cpp src/baseline_comparison.cpp
+add_library(f15_golden STATIC src/thesis_runs.cpp src/claim_measurements.cpp src/scorecard.cpp src/baselines.cpp src/transcription_sensitivity.cpp src/baseline_comparison.cpp
                               src/calibration.cpp src/special_point_truth.cpp
                               src/run_kinds.cpp src/kinds/equilibrium_kind.cpp src/kinds/periodic_kind.cpp
                               src/kinds/two_parameter_kind.cpp src/kinds/simulation_kind.cpp)

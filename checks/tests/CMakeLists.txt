@@ -124,7 +124,7 @@ endif()
 
 # Drift against the pinned baselines (golden/baselines.json, written by f15check bless).
 set(F15_CHECK_LIBS f15_golden)
-f15_add_checks(f15_drift_tests drift drift_checks.cpp)
+f15_add_checks(f15_drift_tests drift drift_checks.cpp drift_sensitivity.cpp)
 # A drift test that cannot compare on this machine (another sine/cosine kernel than the one that
 # blessed the baselines) prints this line and is reported as skipped, not passed.
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${CMAKE_CURRENT_BINARY_DIR}/drift_skip.cmake")
@@ -152,6 +152,7 @@ file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/edits_label.cmake"
   "          \"the old Cmq fit touches every claim read from a run with pitch rate\"\n"
   "          \"a literal's rejected candidate moves the claims it should\"\n"
   "          \"last-bit literal noise with seeds other than bless's moves nothing\"\n"
-  "          \"an edit of substance to each coefficient family moves exactly what is sensitive to it\")\n"
+  "          \"an edit of substance to each coefficient family moves exactly what is sensitive to it\"\n"
+  "          \"the transcription sensitivity's reuse gives the values of measuring everything again\")\n"
   "  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"drift;edits\")\n"
   "endforeach()\n")

@@ -294,13 +294,17 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
         t0 = Lap{};
         progress << "[report] run outputs and figures, variants and transcription sensitivity on " << jobs
                  << (jobs == 1 ? " thread\n" : " threads\n") << std::flush;
+        // The candidates' jobs wait for the model as written's, whose records they read.
+        std::vector<std::vector<std::size_t>> needs(all_jobs);
+        for (std::size_t i = figures_job + 1; i < all_jobs; ++i)
+            for (const std::size_t j : sensitivity.needs(i - figures_job - 1)) needs[i].push_back(j + figures_job + 1);
         golden::run_jobs(jobs, all_jobs, [&](std::size_t i) {
             const ThreadLap lap;
             if (i < figures_job) study_variant(i);
             else if (i == figures_job) outputs_and_figures();
             else sensitivity.job(i - figures_job - 1);
             job_seconds[i] = lap.seconds();
-        });
+        }, needs);
         part_seconds["outputs, figures, variants and transcription sensitivity, side by side"] = t0.seconds();
         auto jobs_seconds = [&](std::size_t from, std::size_t to) {
             std::pair<double, double> sum{0.0, 0.0};

@@ -14,7 +14,6 @@
 #include "f15/golden/thesis_runs.hpp"
 #include "f15/io/atomic_file.hpp"
 #include "f15/model/fast_model.hpp"
-#include "f15/model/generated_slots.hpp"
 
 namespace f15::golden {
 
@@ -131,71 +130,6 @@ std::string trigonometry_mismatch(const json& baselines) {
            "': results differ in the last bits" +
            (baselines.contains("calibration") ? std::string(", within the tolerances bless calibrated against last-bit noise (docs/drift.md)")
                                               : std::string(", and these baselines have no calibrated tolerances (bless again)"));
-}
-
-TranscriptionSensitivity::TranscriptionSensitivity() : claims_(load_claims()) {
-    // The candidates, one row per (ambiguity, source); a candidate may replace several literals.
-    for (const auto& c : model::generated::kLiteralCandidates) {
-        const auto key = std::make_pair(std::string(c.ambiguity), std::string(c.source));
-        if (!texts_.count(key)) keys_.push_back(key);
-        texts_[key] += (texts_[key].empty() ? "" : ", ") + std::string(c.text);
-    }
-    keys_.push_back({"A-22", "D"});
-    texts_[{"A-22", "D"}] = "-0.0872665";
-    measured_.resize(keys_.size() + 1);
-    errors_.resize(measured_.size());
-}
-
-// Job 0: the model as written; job k + 1: candidate k, each with its own edit.
-void TranscriptionSensitivity::job(std::size_t i) {
-    try {
-        if (i == 0) {
-            const ScopedModelEdit as_written({}, "");
-            measured_[0] = evaluate_claims(claims_, false, /*skip_cycle_families=*/true);
-            return;
-        }
-        const auto& key = keys_.at(i - 1);
-        const ScopedModelEdit edit([key](model::ModelVariant& v) { v.use_candidate(key.first, key.second); }, key.first + ":" + key.second);
-        measured_[i] = evaluate_claims(claims_, /*tolerate_failures=*/true, /*skip_cycle_families=*/true);
-    } catch (...) {
-        errors_.at(i) = std::current_exception();
-    }
-}
-
-std::vector<SensitivityRow> TranscriptionSensitivity::rows() const {
-    for (const auto& e : errors_)
-        if (e) std::rethrow_exception(e);
-    const auto& base = measured_[0];
-    std::vector<SensitivityRow> rows;
-    for (std::size_t k = 0; k < keys_.size(); ++k) {
-        const auto& key = keys_[k];
-        const auto& moved = measured_[k + 1];
-        SensitivityRow row{key.first, key.second, texts_.at(key), 0, 0.0, "", {}};
-        for (std::size_t i = 0; i < base.size(); ++i)
-            for (std::size_t j = 0; j < base[i].checks.size(); ++j) {
-                const auto& a = base[i].checks[j];
-                const auto& b = moved[i].checks[j];
-                const double d = std::abs(a.measured - b.measured);
-                const bool nan_change = std::isnan(a.measured) != std::isnan(b.measured);
-                if (nan_change || d > 1e-6 * (1.0 + std::abs(a.measured))) {
-                    ++row.checks_moved;
-                    const double r = nan_change ? INFINITY : (a.tolerance > 0 ? d / a.tolerance : INFINITY);
-                    if (r > row.largest_move_over_tolerance) {
-                        row.largest_move_over_tolerance = r;
-                        row.largest_move_check = a.measure;
-                    }
-                }
-                if (a.status != b.status) row.status_changes.push_back(a.measure + ": " + a.status + " -> " + b.status);
-            }
-        rows.push_back(std::move(row));
-    }
-    return rows;
-}
-
-std::vector<SensitivityRow> transcription_sensitivity() {
-    TranscriptionSensitivity study;
-    run_jobs(default_jobs(), study.jobs(), [&](std::size_t i) { study.job(i); });
-    return study.rows();
 }
 
 }  // namespace f15::golden

@@ -52,8 +52,14 @@ int rank(const std::string& status) {
 }
 }  // namespace
 
-std::vector<ClaimResult> evaluate_claims(const json& claims, bool tolerate_failures, bool skip_cycle_families) {
+std::vector<ClaimResult> evaluate_claims(const json& claims, bool tolerate_failures, bool skip_cycle_families,
+                                         const MeasureThrough& through) {
     const auto& measures = claim_measurements();
+    // A measurement of the table, taken through `through` where given.
+    using Entry = std::map<std::string, std::function<double()>>::const_iterator;
+    auto measure_of = [&](Entry it) -> std::function<double()> {
+        return [&through, it] { return through ? through(it->first, it->second) : it->second(); };
+    };
     // The runs the checks read, computed first on the machine's cores (golden/run_kinds.hpp); on
     // one thread (a job of run_jobs) each when a check first reads it: the runs no check reads
     // are not computed.
@@ -91,12 +97,12 @@ std::vector<ClaimResult> evaluate_claims(const json& claims, bool tolerate_failu
                 cr.checks.push_back(std::move(r));
                 continue;
             }
-            r.measured = measure_or_nan(it->second, tolerate_failures, r.cause);
+            r.measured = measure_or_nan(measure_of(it), tolerate_failures, r.cause);
             if (k.value("tolerance_from", "") == "real_literals" && std::isfinite(r.measured)) {
                 const auto lit = measures.find(r.measure + "@real_literals");
                 if (lit == measures.end()) throw std::runtime_error("golden/thesis_claims.json: " + cr.id + ": no measurement '" + r.measure + "@real_literals'");
                 try {
-                    r.tolerance += std::abs(r.measured - lit->second());
+                    r.tolerance += std::abs(r.measured - measure_of(lit)());
                 } catch (const std::exception& e) {
                     if (!tolerate_failures) throw;
                     r.cause = std::string("the REAL-literal run failed: ") + e.what();
@@ -125,7 +131,7 @@ std::vector<ClaimResult> evaluate_claims(const json& claims, bool tolerate_failu
                         r.alternatives.push_back(std::move(ar));
                         continue;
                     }
-                    ar.measured = measure_or_nan(am->second, tolerate_failures, ar.note);
+                    ar.measured = measure_or_nan(measure_of(am), tolerate_failures, ar.note);
                 }
                 ar.status = a.value("context", false) ? "context" : status_of(ar.measured);
                 r.alternatives.push_back(std::move(ar));

@@ -20,6 +20,7 @@ namespace f15::golden {
 struct ModelEditState {
     ModelEdit apply;
     std::string label;
+    std::shared_ptr<const model::EditRegion> region;  // where the edit can change the model, if known
     std::mutex mutex;
     std::map<std::string, std::shared_ptr<void>> caches;
 };
@@ -40,11 +41,12 @@ std::shared_ptr<ModelEditState>& in_force() {
     thread_local std::shared_ptr<ModelEditState> s = as_written();
     return s;
 }
-std::shared_ptr<ModelEditState> new_edit(ModelEdit apply, std::string label) {
+std::shared_ptr<ModelEditState> new_edit(ModelEdit apply, std::string label, std::shared_ptr<const model::EditRegion> region = {}) {
     if (!apply && label.empty()) return as_written();
     auto s = std::make_shared<ModelEditState>();
     s->apply = std::move(apply);
     s->label = std::move(label);
+    s->region = std::move(region);
     return s;
 }
 void forget(ModelEditState& s) {
@@ -64,7 +66,8 @@ const std::string& model_edit_label() { return in_force()->label; }
 const ModelEdit& model_edit() { return in_force()->apply; }
 std::shared_ptr<ModelEditState> current_model_edit() { return in_force(); }
 
-ScopedModelEdit::ScopedModelEdit(ModelEdit apply, std::string label) : ScopedModelEdit(new_edit(std::move(apply), std::move(label))) {}
+ScopedModelEdit::ScopedModelEdit(ModelEdit apply, std::string label, std::shared_ptr<const model::EditRegion> region)
+    : ScopedModelEdit(new_edit(std::move(apply), std::move(label), std::move(region))) {}
 ScopedModelEdit::ScopedModelEdit(std::shared_ptr<ModelEditState> edit) : previous_(std::exchange(in_force(), std::move(edit))) {}
 ScopedModelEdit::~ScopedModelEdit() { in_force() = std::move(previous_); }
 
@@ -73,13 +76,21 @@ void clear_thesis_results() {
     forget(*in_force());
 }
 
-std::shared_ptr<void> edit_cache(const std::string& kind, std::shared_ptr<void> (*make)()) {
-    ModelEditState& s = *in_force();
+namespace {
+std::shared_ptr<void> cache_of(ModelEditState& s, const std::string& kind, std::shared_ptr<void> (*make)()) {
     std::lock_guard<std::mutex> lock(s.mutex);
     auto& slot = s.caches[kind];
     if (!slot) slot = make();
     return slot;
 }
+}  // namespace
+
+std::shared_ptr<void> edit_cache(const std::string& kind, std::shared_ptr<void> (*make)()) { return cache_of(*in_force(), kind, make); }
+std::shared_ptr<void> as_written_edit_cache(const std::string& kind, std::shared_ptr<void> (*make)()) {
+    return cache_of(*as_written(), kind, make);
+}
+bool editing() { return in_force() != as_written(); }
+const model::EditRegion* model_edit_region() { return in_force()->region.get(); }
 
 // golden/schema/*.schema.json, embedded in the build.
 extern const std::string_view kThesisClaimsSchema;

@@ -78,10 +78,15 @@ const RunKind& equilibrium_kind() {
 }
 
 const aircraft::RunResult& thesis_run(const std::string& name) {
-    return cache().get(name, [&] {
+    return cache().get(name, [&]() -> std::shared_ptr<const aircraft::RunResult> {
         auto spec = aircraft::read_run_file(thesis_file(equilibrium_kind(), name));
+        const model::ModelVariant written = spec.variant;
         if (model_edit()) model_edit()(spec.variant);
-        return aircraft::run_equilibrium(spec);
+        // The edit reaches the run through its variant alone.
+        if (auto same = as_written_result<aircraft::RunResult>("equilibrium", name, model::same_variant(written, spec.variant),
+                                                               [&](aircraft::RunResult& r) { r.spec = spec; }))
+            return same;
+        return std::make_shared<const aircraft::RunResult>(aircraft::run_equilibrium(spec));
     });
 }
 

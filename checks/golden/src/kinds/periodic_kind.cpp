@@ -103,12 +103,21 @@ aircraft::CycleRunSpec edited(aircraft::CycleRunSpec spec) {
 }  // namespace
 
 const aircraft::CycleRunResult& thesis_cycles(const std::string& name) {
-    return cache().get(name, [&] {
+    return cache().get(name, [&]() -> std::shared_ptr<const aircraft::CycleRunResult> {
         const auto spec = edited(aircraft::read_cycle_run_file(thesis_file(periodic_kind(), name)));
         const std::string run = spec.equilibrium_run();
         // A family started at another's PD or BPC reuses that family, computed once.
         const aircraft::CycleRunResult* parent = spec.parent ? &thesis_cycles(spec.start.run) : nullptr;
-        return aircraft::run_cycles(spec, run.empty() ? aircraft::RunResult{} : thesis_run(run), parent);
+        // A family from a thesis run (the edit reaching it through that run and its parent family
+        // alone) is taken as written where both are (no region: the sensitivity computes no cycles).
+        if (!run.empty() && editing()) {
+            const auto& start = thesis_run(run);
+            const bool unchanged = &start == as_written_cache<aircraft::RunResult>("equilibrium").find(run).first.get() &&
+                                   (!parent || parent == as_written_cache<aircraft::CycleRunResult>("periodic").find(spec.start.run).first.get());
+            if (auto same = as_written_result<aircraft::CycleRunResult>("periodic", name, unchanged)) return same;
+        }
+        return std::make_shared<const aircraft::CycleRunResult>(
+            aircraft::run_cycles(spec, run.empty() ? aircraft::RunResult{} : thesis_run(run), parent));
     });
 }
 

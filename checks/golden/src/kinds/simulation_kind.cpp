@@ -71,10 +71,15 @@ const RunKind& simulation_kind() {
 }
 
 const aircraft::SimulationResult& thesis_simulation(const std::string& name) {
-    return cache().get(name, [&] {
+    return cache().get(name, [&]() -> std::shared_ptr<const aircraft::SimulationResult> {
         auto spec = aircraft::read_simulation_file(thesis_file(simulation_kind(), name));
+        const model::ModelVariant written = spec.variant;
         if (model_edit()) model_edit()(spec.variant);
-        return aircraft::simulate(spec);
+        // The edit reaches the simulation through its variant alone.
+        if (auto same = as_written_result<aircraft::SimulationResult>("simulation", name, model::same_variant(written, spec.variant),
+                                                                      [&](aircraft::SimulationResult& r) { r.spec = spec; }))
+            return same;
+        return std::make_shared<const aircraft::SimulationResult>(aircraft::simulate(spec));
     });
 }
 

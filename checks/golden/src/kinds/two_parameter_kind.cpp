@@ -82,9 +82,19 @@ const RunKind& two_parameter_kind() {
 }
 
 const aircraft::CurveRunResult& thesis_curve(const std::string& name) {
-    return cache().get(name, [&] {
+    return cache().get(name, [&]() -> std::shared_ptr<const aircraft::CurveRunResult> {
         const auto spec = aircraft::read_curve_run_file(thesis_file(two_parameter_kind(), name));
-        return aircraft::run_curve(spec, thesis_run(spec.start_run));
+        const auto& start = thesis_run(spec.start_run);
+        // The edit reaches the curve through its start run alone: taken as written, so is the curve.
+        const bool unchanged = editing() && &start == as_written_cache<aircraft::RunResult>("equilibrium").find(spec.start_run).first.get();
+        auto patch = [&](aircraft::CurveRunResult& r) {
+            r.start_run = start.spec;
+            const auto thrust = r.variant.thrust;  // run_curve's one change to the start run's variant
+            r.variant = start.spec.variant;
+            r.variant.thrust = thrust;
+        };
+        if (auto same = as_written_result<aircraft::CurveRunResult>("two_parameter", name, unchanged, patch)) return same;
+        return std::make_shared<const aircraft::CurveRunResult>(aircraft::run_curve(spec, start));
     });
 }
 

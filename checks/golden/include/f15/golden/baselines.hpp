@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "f15/golden/scorecard.hpp"
+#include "f15/golden/transcription_sensitivity.hpp"
 
 namespace f15::aircraft {
 struct RunResult;
@@ -132,37 +133,7 @@ bool relative_tolerance(const std::string& key);
 // per old point, the index of its new point or -1 (vanished, or its type changed).
 std::vector<int> pair_points(const nlohmann::json& op, const nlohmann::json& np, const char* within, const char* where);
 
-// One row of the transcription-sensitivity table: a rejected candidate of an ambiguous literal
-// put in, and what it does to the claims' checks.
-struct SensitivityRow {
-    std::string ambiguity, source, text;
-    int checks_moved = 0;                       // checks whose measured value changed beyond 1e-6 relative
-    double largest_move_over_tolerance = 0.0;   // max |change| / tolerance over the checks
-    std::string largest_move_check;
-    std::vector<std::string> status_changes;    // "E4.stable_spin_upper: discrepant -> reproduced"
-};
-// One row per candidate, in the ambiguity table's order, each candidate alone on the model as
-// written (whatever edit is in force on the calling thread). The candidates are independent jobs
-// on default_jobs() threads (run_kinds.hpp: run_jobs), each on one thread with its own model
-// edit, so the rows are those of a one-thread computation, bit for bit.
-std::vector<SensitivityRow> transcription_sensitivity();
-
-// The same study as jobs, to run beside other work (the report): job(i) for every i below jobs(),
-// independent, on any threads (each job on one thread alone: run_jobs), then rows(), which
-// rethrows the error of the lowest-numbered job that failed.
-class TranscriptionSensitivity {
-public:
-    TranscriptionSensitivity();  // reads golden/thesis_claims.json
-    std::size_t jobs() const { return measured_.size(); }
-    void job(std::size_t i);
-    std::vector<SensitivityRow> rows() const;
-
-private:
-    nlohmann::json claims_;
-    std::vector<std::pair<std::string, std::string>> keys_;  // (ambiguity, source), in the table's order
-    std::map<std::pair<std::string, std::string>, std::string> texts_;
-    std::vector<std::vector<ClaimResult>> measured_;  // the model as written, then each candidate
-    std::vector<std::exception_ptr> errors_;
-};
+// The transcription-sensitivity study (SensitivityRow, TranscriptionSensitivity) is in
+// f15/golden/transcription_sensitivity.hpp, included above.
 
 }  // namespace f15::golden

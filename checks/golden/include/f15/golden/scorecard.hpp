@@ -1,6 +1,7 @@
 #pragma once
 // The golden scorecard: every check of golden/thesis_claims.json measured on the thesis's runs
 // and compared with the thesis value. Used by the golden tests and by the validation report.
+#include <functional>
 #include <limits>
 #include <nlohmann/json_fwd.hpp>
 #include <string>
@@ -42,7 +43,12 @@ nlohmann::json load_claims();
 // need it measure NaN and carry the error as their cause (for sensitivity studies).
 // With skip_cycle_families the checks that need periodic orbits are not measured (status
 // "skipped", measured NaN) and do not count in their claim's status.
+// Every measurement (a check's, its REAL-literal twin's, an alternative's) is taken through
+// `measure` where given: measure(name, compute) returns the value, by calling compute() or
+// otherwise (the transcription sensitivity records what each evaluated, and takes the values a
+// candidate cannot change from the model as written: baselines.hpp).
+using MeasureThrough = std::function<double(const std::string& name, const std::function<double()>& compute)>;
 std::vector<ClaimResult> evaluate_claims(const nlohmann::json& claims, bool tolerate_failures = false,
-                                         bool skip_cycle_families = false);
+                                         bool skip_cycle_families = false, const MeasureThrough& measure = {});
 
 }  // namespace f15::golden

@@ -10,6 +10,7 @@
 #include "f15/aircraft/curve_run.hpp"
 #include "f15/aircraft/equilibrium_run.hpp"
 #include "f15/aircraft/simulation.hpp"
+#include "f15/model/edit_region.hpp"
 
 namespace f15::golden {
 
@@ -35,10 +36,14 @@ struct ModelEditState;
 std::shared_ptr<ModelEditState> current_model_edit();
 
 // An edit in force on this thread while the object lives; then the one before again, with its
-// cached results.
+// cached results. `region`, where given, is where the edit can change the model
+// (model/edit_region.hpp): a thesis run whose computation as written evaluated nothing there is
+// taken from the runs as written (with the edit's spec), not computed again. Without it, a run
+// is taken as written only when the edit leaves everything it reads the same (its variant, the
+// runs it starts from).
 class ScopedModelEdit {
 public:
-    ScopedModelEdit(ModelEdit apply, std::string label);
+    ScopedModelEdit(ModelEdit apply, std::string label, std::shared_ptr<const model::EditRegion> region = {});
     explicit ScopedModelEdit(std::shared_ptr<ModelEditState> edit);
     ~ScopedModelEdit();
     ScopedModelEdit(const ScopedModelEdit&) = delete;
