@@ -252,6 +252,9 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
             std::vector<const CompositeSpec*> redrawn;
             std::exception_ptr error;
         };
+        auto variant_figure_title = [](const CompositeSpec& spec, const std::string& v) {
+            return spec.title + ": " + v + " (red) over the baseline model (grey)";
+        };
         std::vector<const model::NamedVariant*> variants;
         for (const auto& named : model::named_variants())
             if (named.in_report && !no_drift) variants.push_back(&named);
@@ -275,6 +278,23 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
                         }
                     }
                 }
+                // Its figures here, beside the other jobs (the page links them).
+                const std::string v = variants[i]->name;
+                for (const auto* spec : study.redrawn) {
+                    Composite comp{variant_figure_title(*spec, v), {}, {}, {}, {}};
+                    for (const auto& run : spec->runs) {
+                        comp.runs.emplace_back(comp.runs.empty() ? "baseline model" : "", &run_results.at(run));
+                        comp.colours.push_back("#9e9e9e");
+                    }
+                    bool first = true;
+                    for (const auto& run : spec->runs)
+                        if (study.edited_runs.count(run)) {
+                            comp.runs.emplace_back(first ? v : "", &study.edited_runs.at(run));
+                            comp.colours.push_back("#c0392b");
+                            first = false;
+                        }
+                    composite_figure(comp, tmp / "figures" / (spec->id + "-" + v + ".svg"));
+                }
             } catch (...) {
                 study.error = std::current_exception();  // the page says so where the variant's section would be
             }
@@ -286,6 +306,16 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
             for (const auto& name : runs) bifurcation_figure(run_results.at(name), overlays[name], cycles_of_run[name], tmp / "figures" / (name + ".svg"));
             for (const auto& name : sims) history_figure(sim_results.at(name), tmp / "figures" / (name + ".svg"));
             for (const auto& [name, m] : maps) region_map_figure(m, tmp / "figures" / (name + ".svg"));
+            // The thesis's composite diagrams, which the page shows beside the claims' values.
+            for (const auto& spec : figure_config.composites) {
+                Composite comp{spec.title, {}, {}, {}, {}};
+                for (const auto& run : spec.runs) {
+                    comp.runs.emplace_back(run, &run_results.at(run));
+                    for (const auto& o : overlays[run]) comp.overlays.push_back(o);
+                }
+                for (const auto& cy : spec.cycles) comp.cycles.push_back(&cycle_results.at(cy));
+                composite_figure(comp, tmp / "figures" / (spec.id + ".svg"));
+            }
         };
         golden::TranscriptionSensitivity sensitivity;
         // The variants first (the longest jobs), then the figures, then the candidates.
@@ -374,13 +404,7 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
              "start from; shaded bands the thesis's values with their tolerance. Beside each, the thesis's values of its claims "
              "and what this build computes. Which runs each figure draws: reports/figures.json.</p>\n";
         for (const auto& spec : figure_config.composites) {
-            Composite comp{spec.title, {}, {}, {}, {}};
-            for (const auto& run : spec.runs) {
-                comp.runs.emplace_back(run, &run_results.at(run));
-                for (const auto& o : overlays[run]) comp.overlays.push_back(o);
-            }
-            for (const auto& cy : spec.cycles) comp.cycles.push_back(&cycle_results.at(cy));
-            composite_figure(comp, tmp / "figures" / (spec.id + ".svg"));
+            // Drawn in the figures job (outputs_and_figures).
             h << "<div class=\"composite\"><figure id=\"fig-" << spec.id << "\"><img src=\"figures/" << spec.id << ".svg\" alt=\""
               << esc(spec.title) << "\"><figcaption><b>" << esc(spec.title) << "</b>. Runs:";
             for (const auto& run : spec.runs) h << " <a href=\"#fig-" << run << "\">" << esc(run) << "</a>";
@@ -584,23 +608,10 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
                     h << "<tr><td>" << esc(d.what) << (structural ? std::string() : " " + esc(d.note)) << "</td>" << drift_cells(d) << "</tr>\n";
                 }
                 h << "</table>\n";
-                for (const auto* spec : redrawn) {
-                    Composite comp{spec->title + ": " + v + " (red) over the baseline model (grey)", {}, {}, {}, {}};
-                    for (const auto& run : spec->runs) {
-                        comp.runs.emplace_back(comp.runs.empty() ? "baseline model" : "", &run_results.at(run));
-                        comp.colours.push_back("#9e9e9e");
-                    }
-                    bool first = true;
-                    for (const auto& run : spec->runs)
-                        if (edited_runs.count(run)) {
-                            comp.runs.emplace_back(first ? v : "", &edited_runs.at(run));
-                            comp.colours.push_back("#c0392b");
-                            first = false;
-                        }
+                for (const auto* spec : redrawn) {  // drawn in the variant's job
                     const std::string id = spec->id + "-" + v;
-                    composite_figure(comp, tmp / "figures" / (id + ".svg"));
                     h << "<details id=\"fig-" << id << "\"><summary>" << esc(spec->title) << ": " << v << " over the baseline model</summary>"
-                      << "<figure><img src=\"figures/" << id << ".svg\" alt=\"" << id << "\"><figcaption>" << esc(comp.title)
+                      << "<figure><img src=\"figures/" << id << ".svg\" alt=\"" << id << "\"><figcaption>" << esc(variant_figure_title(*spec, v))
                       << "</figcaption></figure></details>\n";
                 }
                 h << "<p>Claim checks that change:</p><table><tr><th>check</th><th>baseline model</th><th>" << v << "</th></tr>\n";
@@ -630,7 +641,7 @@ ReportSummary write_report(const fs::path& out, std::ostream& progress) {
               << num(r.largest_move_over_tolerance) << " " << esc(r.largest_move_check) << "</td><td class=\"small\">" << changes << "</td></tr>\n";
         }
         h << "</table>\n";
-        part_seconds["the page and the variants' figures"] = t0.seconds();
+        part_seconds["the page"] = t0.seconds();
 
         h << "<h2 id=\"metadata\">Run metadata</h2>\n<table>\n";
         const std::time_t now = std::time(nullptr);
