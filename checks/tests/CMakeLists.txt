@@ -21,7 +21,8 @@ f15_add_checks(f15_crosscheck_tests crosscheck
   crosscheck_physics.cpp
   crosscheck_spec_values.cpp
   crosscheck_generated.cpp
-  crosscheck_sin_cos_batch.cpp)
+  crosscheck_sin_cos_batch.cpp
+  crosscheck_edit_region.cpp)
 target_compile_definitions(f15_crosscheck_tests PRIVATE F15_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # The cross-checks call the fast form's generated families directly (model/src is private).
 target_include_directories(f15_crosscheck_tests PRIVATE ${CMAKE_SOURCE_DIR}/model/src)
@@ -123,7 +124,7 @@ endif()
 
 # Drift against the pinned baselines (golden/baselines.json, written by f15check bless).
 set(F15_CHECK_LIBS f15_golden)
-f15_add_checks(f15_drift_tests drift drift_checks.cpp)
+f15_add_checks(f15_drift_tests drift drift_checks.cpp drift_sensitivity.cpp)
 # The calibration of drift (issue #20): noise moves nothing, edits of substance move what is
 # sensitive to them; the detection table goes to drift_calibration.json here.
 f15_add_checks(f15_drift_calibration_tests drift drift_calibration.cpp)
@@ -144,6 +145,7 @@ file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/edits_label.cmake"
   "          \"the old Cmq fit touches every claim read from a run with pitch rate\"\n"
   "          \"a literal's rejected candidate moves the claims it should\"\n"
   "          \"last-bit literal noise with seeds other than bless's moves nothing\"\n"
-  "          \"an edit of substance to each coefficient family moves exactly what is sensitive to it\")\n"
+  "          \"an edit of substance to each coefficient family moves exactly what is sensitive to it\"\n"
+  "          \"the transcription sensitivity's reuse gives the values of measuring everything again\")\n"
   "  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"drift;edits\")\n"
   "endforeach()\n")
