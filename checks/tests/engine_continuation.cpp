@@ -178,6 +178,12 @@ TEST_CASE("CSTR (AUTO demo ab): both folds at their closed-form locations", "[en
     CHECK(lps[1].lambda == Approx(cstr.D_of(fx[1])).margin(kLocate));
     CHECK(lps[0].u[0] == Approx(fx[0]).margin(1e-4));
     CHECK(lps[1].u[0] == Approx(fx[1]).margin(1e-4));
+    // The folds are located on their tangents alone (their iterates' eigenvalues are not
+    // computed): the located point has its eigenvalues, one of them the fold's zero.
+    for (const auto& lp : lps) {
+        REQUIRE(lp.eigenvalues.size() == 2);
+        CHECK(std::min(std::abs(lp.eigenvalues[0]), std::abs(lp.eigenvalues[1])) <= 1e-6);
+    }
     // And every point lies on the closed-form equilibrium curve.
     for (const auto& pt : b.points) CHECK(pt.lambda == Approx(cstr.D_of(pt.u[0])).epsilon(1e-9));
 }
@@ -213,6 +219,12 @@ TEST_CASE("a change of stability at a breakpoint is NS-fit, not LP", "[engine][n
     CHECK(ns[0].lambda == Approx(1.0).margin(1e-9));
     CHECK(ns[0].unstable_before == 0);
     CHECK(ns[0].unstable_after == 1);
+    // The breakpoint is bisected on the iterates' pieces alone; the two points beside it get
+    // their eigenvalues afterwards: -1 below the corner, +0.5 above.
+    REQUIRE(ns[0].eigenvalues_before.size() == 1);
+    REQUIRE(ns[0].eigenvalues_after.size() == 1);
+    CHECK(ns[0].eigenvalues_before[0].real() == -1.0);
+    CHECK(ns[0].eigenvalues_after[0].real() == 0.5);
     CHECK(of_type(b, PointType::LP).empty());
 }
 

@@ -6,6 +6,7 @@
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -40,6 +41,7 @@ struct EquilibriumPoint {
     Vector t;  // unit tangent
     double det = 0.0;  // det [fu fl; t^T]: changes sign at a branch point, not at a fold
     Stability stab;
+    bool complete = true;  // false where only part was computed (EquilibriumCurve::Partial)
     std::uint64_t piece = 0;
 };
 
@@ -161,6 +163,11 @@ private:
     Point evaluate(const Vector& x, const Vector& t_ref) const {
         Point e;
         e.x = x;
+        e.piece = p_.smooth_piece(u_of(x), lambda_of(x));
+        if (partial_ == Partial::piece) {
+            e.complete = false;
+            return e;
+        }
         Matrix A = bordered(x, t_ref);
         Vector rhs = Vector::Zero(n_ + 1);
         rhs[n_] = 1.0;
@@ -169,9 +176,27 @@ private:
         if (e.t.dot(t_ref) < 0.0) e.t = -e.t;
         A.row(n_) = e.t.transpose();
         e.det = A.partialPivLu().determinant();
-        e.stab = stability_of(A.topLeftCorner(n_, n_));
-        e.piece = p_.smooth_piece(u_of(x), lambda_of(x));
+        if (partial_ == Partial::tangent) e.complete = false;
+        else e.stab = stability_of(A.topLeftCorner(n_, n_));
         return e;
+    }
+
+    // While a bisection or a location reads only its iterates' piece (a breakpoint's), or their
+    // tangent and determinant (a fold's, a branch point's), the rest is not computed: the
+    // eigenvalues are half the cost of a point, and a breakpoint's bisection takes 40-60 points.
+    // The point it returns is completed afterwards, to the bits of a point computed whole: the
+    // same x and the same reference tangent (the bracket's base, from which every iterate was
+    // corrected).
+    enum class Partial { none, tangent, piece };
+    mutable Partial partial_ = Partial::none;
+    struct Computing {
+        const EquilibriumCurve& c;
+        Computing(const EquilibriumCurve& curve, Partial what) : c(curve) { c.partial_ = what; }
+        ~Computing() { c.partial_ = Partial::none; }
+    };
+    Point completed(const Point& e, const Point& base) const {
+        assert(partial_ == Partial::none);
+        return e.complete ? e : evaluate(e.x, base.t);
     }
 
     SpecialPoint make_special(PointType type, const Point& e, const Point& before, const Point& after) const {
@@ -214,10 +239,13 @@ void EquilibriumCurve::scan_step(const D& d, const Point& A, const Point& B, dou
     // step: it may change inside a sliver between two nearby breakpoints, as at 45 deg).
     if (piece && depth < s_.max_refinement_depth + 40) {
         // Isolate the breakpoint: bisect on which piece the point lies in.
-        const auto br = d.bisect(
-            A, B, h, [&](const Point& q) { return q.piece == A.piece; },
-            [&](const D::Bracket& x) { return !(x.s_far - x.s_near > 1e-13 * (1.0 + h)); }, 60);
-        const Point &ea = br.near, &eb = br.far;
+        const auto br = [&] {
+            const Computing pieces(*this, Partial::piece);
+            return d.bisect(
+                A, B, h, [&](const Point& q) { return q.piece == A.piece; },
+                [&](const D::Bracket& x) { return !(x.s_far - x.s_near > 1e-13 * (1.0 + h)); }, 60);
+        }();
+        const Point ea = completed(br.near, A), eb = completed(br.far, A);
         if (ea.piece == A.piece && eb.piece != A.piece) {
             if (ea.stab.unstable_beyond_noise() != eb.stab.unstable_beyond_noise()) {
                 SpecialPoint sp = make_special(PointType::NS_fit, eb, ea, eb);
@@ -244,7 +272,12 @@ void EquilibriumCurve::scan_step(const D& d, const Point& A, const Point& B, dou
     }
     if (bp) add_branch_point(d, A, B, h);
     if (lp) {
-        const Point e = d.locate(A, B, h, [this](const Point& q) { return q.t[n_]; });
+        const Point e = completed(
+            [&] {
+                const Computing tangents(*this, Partial::tangent);
+                return d.locate(A, B, h, [this](const Point& q) { return q.t[n_]; });
+            }(),
+            A);
         // On the side branch of a pitchfork the branch point is also a turning point in lambda;
         // AUTO labels it BP only, and so does this.
         if (!near_branch_point(e.x)) branch_.special.push_back(make_special(PointType::LP, e, A, B));
@@ -264,7 +297,12 @@ void EquilibriumCurve::scan_step(const D& d, const Point& A, const Point& B, dou
 }
 
 void EquilibriumCurve::add_branch_point(const D& d, const Point& A, const Point& B, double h) {
-    const Point e = d.locate(A, B, h, [](const Point& q) { return q.det; });
+    const Point e = completed(
+        [&] {
+            const Computing determinants(*this, Partial::tangent);
+            return d.locate(A, B, h, [](const Point& q) { return q.det; });
+        }(),
+        A);
     SpecialPoint sp = make_special(PointType::BP, e, A, B);
     sp.switch_direction = branch_switch_direction(p_, e.x, e.t);
     branch_points_.push_back(e.x);
