@@ -523,9 +523,11 @@ private:
     // c the distance along A's tangent, from the ends' parameters and their rates d lambda/dc
     // (t_lambda / <t, t_A>). It uses the parameters the secant of d lambda/ds ignores; measured
     // on the 13 families, it saves about one orbit a fold. Its derivative, a quadratic, has
-    // one zero in (0, h) (its values at the ends have opposite signs), found by bisection.
+    // one zero in (0, h) (its values at the ends have opposite signs), found by bisection; NaN
+    // where they do not (B's tangent turned against A's: a step the tangent rule let through).
     double fold_estimate(const CyclePoint& A, const CyclePoint& B, double h) const {
         const double m0 = A.t[iL()], m1 = B.t[iL()] / inner(B.t, A.t), dy = (A.x[iL()] - B.x[iL()]) / h;
+        if (!((m0 > 0.0) != (m1 > 0.0))) return std::numeric_limits<double>::quiet_NaN();
         // d lambda/dc at u = c/h: q2 u^2 + q1 u + m0, which is m0 at u = 0 and m1 at u = 1.
         const double q2 = 6.0 * dy + 3.0 * m0 + 3.0 * m1, q1 = -6.0 * dy - 4.0 * m0 - 2.0 * m1;
         double lo = 0.0, hi = 1.0;
