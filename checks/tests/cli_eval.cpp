@@ -165,6 +165,9 @@ TEST_CASE("eval --help lists every named variant of the model's table", "[cli][e
     REQUIRE(f15::model::named_variants().size() >= 4);
     for (const auto& v : f15::model::named_variants()) {
         INFO(v.name);
-        CHECK(s.str().find("\"" + std::string(v.name) + "\"") != std::string::npos);
+        // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on the inlined
+        // operator+ of a literal and a temporary here.
+        const std::string quoted = std::string("\"").append(v.name).append("\"");
+        CHECK(s.str().find(quoted) != std::string::npos);
     }
 }
