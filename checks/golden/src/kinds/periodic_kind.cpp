@@ -112,8 +112,7 @@ const aircraft::CycleRunResult& thesis_cycles(const std::string& name) {
         // alone) is taken as written where both are (no region: the sensitivity computes no cycles).
         if (!run.empty() && editing()) {
             const auto& start = thesis_run(run);
-            const bool unchanged = &start == as_written_cache<aircraft::RunResult>("equilibrium").find(run).first.get() &&
-                                   (!parent || parent == as_written_cache<aircraft::CycleRunResult>("periodic").find(spec.start.run).first.get());
+            const bool unchanged = is_as_written("equilibrium", run, start) && (!parent || is_as_written("periodic", spec.start.run, *parent));
             if (auto same = as_written_result<aircraft::CycleRunResult>("periodic", name, unchanged)) return same;
         }
         return std::make_shared<const aircraft::CycleRunResult>(

@@ -87,6 +87,12 @@ ThesisCache<Result>& as_written_cache(const std::string& kind) {
     return *static_cast<ThesisCache<Result>*>(
         as_written_edit_cache(kind, [] { return std::shared_ptr<void>(std::make_shared<ThesisCache<Result>>()); }).get());
 }
+// Whether `r` is the run as written of that name itself (a run under an edit was taken as written:
+// what starts from it is the same computation too).
+template <class Result>
+bool is_as_written(const std::string& kind, const std::string& name, const Result& r) {
+    return &r == as_written_cache<Result>(kind).find(name).first.get();
+}
 // Whether an edit other than the runs as written is in force on this thread, and where it can
 // change the model (null: not known; ScopedModelEdit).
 bool editing();

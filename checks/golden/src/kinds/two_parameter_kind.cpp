@@ -86,7 +86,7 @@ const aircraft::CurveRunResult& thesis_curve(const std::string& name) {
         const auto spec = aircraft::read_curve_run_file(thesis_file(two_parameter_kind(), name));
         const auto& start = thesis_run(spec.start_run);
         // The edit reaches the curve through its start run alone: taken as written, so is the curve.
-        const bool unchanged = editing() && &start == as_written_cache<aircraft::RunResult>("equilibrium").find(spec.start_run).first.get();
+        const bool unchanged = editing() && is_as_written("equilibrium", spec.start_run, start);
         auto patch = [&](aircraft::CurveRunResult& r) {
             r.start_run = start.spec;
             const auto thrust = r.variant.thrust;  // run_curve's one change to the start run's variant
